@@ -1,0 +1,35 @@
+#include "case_loading.hpp"
+
+#include "runout/common/rheology/mu_i.hpp"
+
+namespace runout::app {
+
+LoadedCase load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  common::CaseDocument document = common::CaseDocument::from_file(path);
+  for (const auto& assignment : overrides) document.apply_override(assignment);
+  LoadedCase loaded;
+  loaded.spec = common::read_case_spec(document);
+  const std::string regularisation_problem =
+      common::rheology::check_regularisation(loaded.spec.material.mu_i, loaded.spec.material.regularisation);
+  if (!regularisation_problem.empty()) {
+    document.section("material").fail("regularisation", "a regularisation usable with these parameters",
+                                      "\"" + common::rheology::to_string(loaded.spec.material.regularisation.kind) +
+                                          "\": " + regularisation_problem);
+  }
+  // Both numerics tables are read whatever the --model, so a typo in either is caught.
+  loaded.sh_options = sh::read_options(document);
+  loaded.sph_options = sph::read_options(document);
+  if (document.has_section("study")) {
+    const common::Section study = document.section("study");
+    loaded.study_exact = study.choice("exact", "none", {"none", "dam_break_front"});
+    if (loaded.study_exact == "dam_break_front" && loaded.spec.slope_deg != 0.0) {
+      study.fail("exact", "\"none\" on an inclined bed (the column is not a uniform reservoir there)",
+                 "\"dam_break_front\"");
+    }
+  }
+  document.reject_unknown_keys();
+  loaded.effective_toml = document.effective_text();
+  return loaded;
+}
+
+}  // namespace runout::app

@@ -1,0 +1,25 @@
+#pragma once
+// Subcommands of the runout executable. Each returns the process exit status:
+// 0 success, 1 a check outside its tolerance, 2 bad input (case file, option), 3 a run that went unstable.
+
+#include <string>
+#include <vector>
+
+namespace runout::app {
+
+struct CommonOptions {
+  std::string case_path;
+  std::vector<std::string> overrides;  // --set section.key=value
+  std::string model = "both";
+  std::string rheology = "both";
+  std::string out_directory;           // default: out/<case name>
+  bool quiet = false;
+  std::string command_line;
+};
+
+int run_command(const CommonOptions& options);
+int check_command(const CommonOptions& options);
+int study_convergence_command(const CommonOptions& options, const std::vector<std::string>& ladders);
+int benchmark_command(const std::string& which, const std::string& cases_directory, bool quiet);
+
+}  // namespace runout::app

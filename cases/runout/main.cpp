@@ -1,0 +1,92 @@
+// runout: how far does a dry granular collapse travel? Two models, one rheology.
+//
+// Sample runs:
+//   build/runout run cases/column_collapse/group_a/a0.6.toml                 # both models, both rheologies
+//   build/runout run CASE.toml --model sh --rheology mu_i --set savage_hutter.cells=800 --out out/x
+//   build/runout check CASE.toml                                             # validate, print effective case
+//   build/runout study convergence CASE.toml --model sh                      # error against run time
+//   build/runout benchmark sh                                                # speed figures
+//
+// Description: an incompressible SPH model (Liang & He 2014, J. Mountain Sci. 11(6)) and a
+// Savage–Hutter depth-averaged model (finite volumes, SUNDIALS ARKODE) of the same case file,
+// with conventional Mohr–Coulomb or mu(I) (Jop et al. 2006) friction from one shared module.
+// Exit status: 0 ok, 1 check failed, 2 bad input, 3 a run went unstable.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "runout/common/case_document.hpp"
+#include "runout/version.hpp"
+
+namespace {
+
+void add_case_options(CLI::App& command, runout::app::CommonOptions& options, bool with_models) {
+  command.add_option("case", options.case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  command.add_option("--set", options.overrides, "override a case key: section.key=value (repeatable)")
+      ->allow_extra_args(false);
+  if (with_models) {
+    command.add_option("--model", options.model, "sph | sh | both")
+        ->check(CLI::IsMember({"sph", "sh", "both"}))->capture_default_str();
+    command.add_option("--rheology", options.rheology, "coulomb | mu_i | newtonian | both")
+        ->check(CLI::IsMember({"coulomb", "mu_i", "newtonian", "both"}))->capture_default_str();
+    command.add_option("--out", options.out_directory, "output directory (default out/<case name>)");
+    command.add_flag("--quiet", options.quiet, "no progress on stderr");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"runout: ISPH and Savage–Hutter runout of dry granular collapses"};
+  app.set_version_flag("--version", std::string(runout::code_version) + " (" + runout::git_revision + ")");
+  app.require_subcommand(1);
+
+  runout::app::CommonOptions options;
+  for (int i = 0; i < argc; ++i) options.command_line += (i ? " " : "") + std::string(argv[i]);
+
+  auto* run = app.add_subcommand("run", "run models on a case and print the runout table");
+  add_case_options(*run, options, true);
+
+  auto* check = app.add_subcommand("check", "validate a case file without running it");
+  add_case_options(*check, options, false);
+
+  auto* study = app.add_subcommand("study", "studies: error against run time");
+  study->require_subcommand(1);
+  auto* convergence = study->add_subcommand("convergence", "refinement ladders with fitted orders");
+  add_case_options(*convergence, options, true);
+  std::vector<std::string> ladders;
+  convergence->add_option("--ladder", ladders,
+                          "section.key=v1,v2,... replaces the default ladders (repeatable)")
+      ->allow_extra_args(false);
+
+  auto* benchmark = app.add_subcommand("benchmark", "speed figures (particle-steps/s, wall time)");
+  std::string which = "all";
+  std::string cases_directory = "cases/column_collapse";
+  bool benchmark_quiet = true;
+  benchmark->add_option("which", which, "sh | sph | all")->check(CLI::IsMember({"sh", "sph", "all"}));
+  benchmark->add_option("--cases", cases_directory, "directory of the Group case files")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int status = app.exit(error);
+    return status == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*run) return runout::app::run_command(options);
+    if (*check) return runout::app::check_command(options);
+    if (*convergence) return runout::app::study_convergence_command(options, ladders);
+    if (*benchmark) return runout::app::benchmark_command(which, cases_directory, benchmark_quiet);
+  } catch (const runout::common::CaseError& error) {
+    std::cerr << "runout: " << error.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "runout: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "runout: error: " << error.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

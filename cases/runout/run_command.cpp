@@ -1,0 +1,115 @@
+// runout run CASE.toml [--model sph|sh|both] [--rheology coulomb|mu_i|both] [--set k=v]... [--out DIR]
+//
+// 1. Read the case and overrides   2. Report the material's well-posedness
+// 3. Run each model with each rheology into OUT/<model>-<rheology>/ (a fresh directory, renamed
+//    into place only when the run finished, so earlier results are never half-overwritten)
+// 4. Print the cross-model runout table and write OUT/summary.json.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+#include "case_loading.hpp"
+#include "commands.hpp"
+#include "model_runner.hpp"
+#include "runout/common/case_document.hpp"
+#include "runout/common/rheology/mu_i.hpp"
+#include "runout/common/run_output.hpp"
+#include "runout_table.hpp"
+#include "wellposedness_report.hpp"
+
+namespace runout::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Writes into DIR/.partial-<name>-<pid>, then replaces DIR/<name> in one rename.
+class StagedDirectory {
+ public:
+  StagedDirectory(const fs::path& parent, const std::string& name)
+      : final_(parent / name), staging_(parent / (".partial-" + name + "-" + std::to_string(getpid()))) {
+    fs::remove_all(staging_);
+    fs::create_directories(staging_);
+  }
+  ~StagedDirectory() {
+    std::error_code ignored;
+    if (!committed_) fs::remove_all(staging_, ignored);
+  }
+  const fs::path& path() const { return staging_; }
+  void commit() {
+    fs::remove_all(final_);
+    fs::rename(staging_, final_);
+    committed_ = true;
+  }
+
+ private:
+  fs::path final_, staging_;
+  bool committed_ = false;
+};
+
+}  // namespace
+
+int run_command(const CommonOptions& options) {
+  // 1. Read the case and overrides.
+  LoadedCase loaded = load_case(options.case_path, options.overrides);
+  const auto models = parse_models(options.model);
+  const auto rheologies = parse_rheologies(options.rheology);
+  const fs::path out = options.out_directory.empty() ? fs::path("out") / loaded.spec.name
+                                                     : fs::path(options.out_directory);
+  std::cout << "# runout run " << options.case_path << "\n# effective case:\n" << loaded.effective_toml;
+
+  // 2. Well-posedness of the mu(I) parameters (Barker et al. 2015).
+  for (const auto rheology : rheologies) {
+    if (rheology == common::rheology::RheologyKind::mu_i) report_wellposedness(loaded.spec.material, std::cerr);
+  }
+
+  // 3. Run each model with each rheology.
+  fs::create_directories(out);
+  std::vector<common::RunSummary> summaries;
+  int status = 0;
+  for (const auto model : models) {
+    for (const auto rheology : rheologies) {
+      const std::string name = model_short_name(model) + "-" + common::rheology::to_string(rheology);
+      const std::string features = enabled_features(model, rheology, loaded);
+      std::cout << "# " << name << " switched on: " << features << "\n";
+      StagedDirectory staged(out, name);
+      common::RunMetadata metadata{model_name(model), common::rheology::to_string(rheology), options.command_line,
+                                   loaded.effective_toml, "", features};
+      metadata.coordinates = loaded.spec.geometry == common::Geometry::planar
+                                 ? "s along the bed from the back wall, n normal to the bed [m]"
+                                 : "r radius, z height [m]";
+      try {
+        common::RunRecord record;
+        {
+          common::RunOutput output(staged.path().string(), metadata);
+          common::RunControl control{&output, options.quiet};
+          record = run_model(model, rheology, loaded, control);
+          record.summary.case_name = loaded.spec.name;
+          output.write_record(record);
+        }
+        staged.commit();
+        summaries.push_back(record.summary);
+      } catch (const common::SimulationError& error) {
+        std::cerr << "runout: " << name << " went unstable: " << error.what() << "\n";
+        status = 3;
+      }
+    }
+  }
+
+  // 4. Runout table and summary.json.
+  print_runout_table(std::cout, loaded.spec, summaries);
+  common::write_summary_json((out / "summary.json").string(), summaries);
+  std::cout << "# results: " << (out / "summary.json").string() << "\n";
+  return status;
+}
+
+int check_command(const CommonOptions& options) {
+  LoadedCase loaded = load_case(options.case_path, options.overrides);
+  std::cout << loaded.effective_toml;
+  report_wellposedness(loaded.spec.material, std::cerr);
+  std::cerr << options.case_path << ": valid\n";
+  return 0;
+}
+
+}  // namespace runout::app

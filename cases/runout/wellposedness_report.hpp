@@ -1,0 +1,14 @@
+#pragma once
+// The warning printed at the start of a mu(I) run: the range of I over which the material's
+// mu(I) law is linearly well posed (Barker, Schaeffer, Bohórquez & Gray 2015, JFM 779), or that
+// there is none (the paper's set mu_s 0.6009, mu_inf 0.8391, I0 0.279 has none).
+
+#include <ostream>
+
+#include "runout/common/rheology/material.hpp"
+
+namespace runout::app {
+
+void report_wellposedness(const common::rheology::Material& material, std::ostream& out);
+
+}  // namespace runout::app

@@ -1,0 +1,70 @@
+#pragma once
+// The physics of a case, shared by both models (SUNDIALS-style split: this is the "UserData";
+// each solver reads its own numerics table, [sph] or [savage_hutter], into its own options).
+//
+// Geometry of a column collapse (Liang & He 2014 §3, Lube et al. 2005/2011): a vertical back
+// wall at horizontal position X = 0, a vertical gate at X = d_i, a plane bed through the foot
+// of the back wall inclined at theta (descending in +X), and a horizontal column top at height
+// h_i above the bed foot at the back wall. The bed coordinate s runs along the bed from the back
+// wall; the gate meets the bed at s = d_i / cos(theta), so the final spread is
+// d_inf = delta_d + d_i / cos(theta) (the paper's definition). Deviation note: the paper does not
+// say where h_i is measured on a slope; measuring it at the back wall keeps every Group C/D
+// column well defined (at the gate the material is h_i + d_i tan(theta) deep, vertically).
+// Axisymmetric cases: X is the radius r, d_i the radius r_i, theta must be 0.
+
+#include <string>
+#include <vector>
+
+#include "runout/common/rheology/material.hpp"
+
+namespace runout::common {
+
+class CaseDocument;
+
+enum class Geometry { planar, axisymmetric };
+std::string to_string(Geometry geometry);
+
+struct ColumnSpec {
+  double width = 0.0;   // d_i [m] (the radius r_i when axisymmetric)
+  double height = 0.0;  // h_i [m], vertical, at the back wall
+};
+
+struct RunSpec {
+  double end_time = 1.0;              // [s]
+  std::vector<double> output_times;   // snapshot times [s]; empty: none but the final state
+  bool write_fields = true;           // HDF5/XDMF snapshots at output_times
+  bool write_time_series = true;      // time_series.csv (front, energies, mass)
+  double time_series_interval = 0.0;  // [s] between time-series rows; 0: every step
+};
+
+// One definition of front, stop and final height for both models (see runout_metrics.hpp).
+struct DiagnosticsSpec {
+  double front_thickness = 0.0;       // [m] layer thickness that counts as covered; default d_s
+  double stop_kinetic_fraction = 1e-6;  // stopped when E_k <= this * E_g,0 (E_g,0 above the lowest bed point)
+  double stop_hold_time = 0.0;        // [s] E_k must stay below for this long; default 10% of sqrt(h_i/g)
+};
+
+struct CaseSpec {
+  std::string name;
+  std::string reference;
+  std::string source_path;            // the case file
+  Geometry geometry = Geometry::planar;
+  double slope_deg = 0.0;             // theta [deg], 0 <= theta < 90
+  double gravity = 9.81;              // |g| [m/s^2]
+  ColumnSpec column;
+  rheology::Material material;
+  RunSpec run;
+  DiagnosticsSpec diagnostics;
+
+  double slope_rad() const;
+  double gate_position_along_bed() const;  // d_i / cos(theta) [m]
+  // Bed-normal thickness of the initial column at bed coordinate s [m] (0 beyond the gate).
+  double initial_thickness(double s) const;
+  // Volume (planar: per unit width [m^2]; axisymmetric: total [m^3]) of the initial column.
+  double initial_volume() const;
+};
+
+// Reads [case], [column], [material], [run], [diagnostics] from the document.
+CaseSpec read_case_spec(CaseDocument& document);
+
+}  // namespace runout::common

@@ -1,0 +1,326 @@
+// Strict TOML case reader: see case_document.hpp.
+#include "runout/common/case_document.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace runout::common {
+
+struct CaseDocument::Impl {
+  toml::table table;
+  std::set<std::string> read_keys;   // "section.key" of every key some Section asked for
+  std::set<std::string> known_sections;
+};
+
+namespace {
+
+std::string format_number(double v) {
+  std::ostringstream out;
+  out.precision(12);
+  out << v;
+  return out.str();
+}
+
+std::string describe_node(const toml::node& node) {
+  std::ostringstream out;
+  switch (node.type()) {
+    case toml::node_type::string: out << "the string \"" << *node.value<std::string>() << "\""; break;
+    case toml::node_type::integer: out << "the integer " << *node.value<int64_t>(); break;
+    case toml::node_type::floating_point: out << "the number " << format_number(*node.value<double>()); break;
+    case toml::node_type::boolean: out << "the boolean " << (*node.value<bool>() ? "true" : "false"); break;
+    case toml::node_type::array: out << "an array"; break;
+    case toml::node_type::table: out << "a table"; break;
+    default: out << "a date/time value"; break;
+  }
+  return out.str();
+}
+
+// Parses the right-hand side of --set as a TOML value; a bare word becomes a string.
+toml::table parse_override_value(const std::string& value) {
+  try {
+    return toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    toml::table t;
+    t.insert("v", value);
+    return t;
+  }
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  const bool above = lower_inclusive ? v >= lower : v > lower;
+  const bool below = upper_inclusive ? v <= upper : v < upper;
+  return above && below;
+}
+
+std::string Range::describe() const {
+  const bool no_upper = upper >= 1e299;
+  const bool no_lower = lower <= -1e299;
+  if (no_upper && !no_lower && lower == 0.0) return lower_inclusive ? "a number >= 0" : "a number > 0";
+  if (no_upper && !no_lower) return std::string("a number ") + (lower_inclusive ? ">= " : "> ") + format_number(lower);
+  if (no_lower && !no_upper) return std::string("a number ") + (upper_inclusive ? "<= " : "< ") + format_number(upper);
+  if (no_lower && no_upper) return "a finite number";
+  return std::string("a number in ") + (lower_inclusive ? "[" : "(") + format_number(lower) + ", " +
+         format_number(upper) + (upper_inclusive ? "]" : ")");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Section
+
+namespace {
+
+const toml::node* find_node(toml::table& table, const std::string& section, const std::string& key) {
+  auto* sec = table.get_as<toml::table>(section);
+  if (sec == nullptr) return nullptr;
+  return sec->get(key);
+}
+
+std::string location(const std::string& source, const toml::node* node) {
+  std::ostringstream out;
+  out << source;
+  if (node != nullptr && node->source().begin.line > 0) out << ":" << node->source().begin.line;
+  return out.str();
+}
+
+}  // namespace
+
+void Section::fail(const std::string& key, const std::string& expected, const std::string& found) const {
+  const toml::node* node = find_node(document_->impl_->table, name_, key);
+  throw CaseError(location(document_->source_, node) + ": key '" + name_ + "." + key + "': expected " +
+                  expected + ", found " + found);
+}
+
+bool Section::has(const std::string& key) const {
+  return find_node(document_->impl_->table, name_, key) != nullptr;
+}
+
+namespace {
+
+// Inserts a default so that the effective case lists it (the table is created if missing).
+template <typename T>
+void insert_default(toml::table& table, const std::string& section, const std::string& key, T value) {
+  auto* sec = table.get_as<toml::table>(section);
+  if (sec == nullptr) {
+    table.insert(section, toml::table{});
+    sec = table.get_as<toml::table>(section);
+  }
+  sec->insert(key, value);
+}
+
+}  // namespace
+
+double Section::required_number(const std::string& key, Range range, const std::string& unit) const {
+  document_->impl_->known_sections.insert(name_);
+  document_->impl_->read_keys.insert(name_ + "." + key);
+  const toml::node* node = find_node(document_->impl_->table, name_, key);
+  const std::string expected = range.describe() + (unit.empty() ? "" : " [" + unit + "]");
+  if (node == nullptr) {
+    throw CaseError(document_->source_ + ": required key '" + name_ + "." + key + "' is missing: expected " +
+                    expected);
+  }
+  std::optional<double> value;
+  if (node->is_floating_point()) value = *node->value<double>();
+  if (node->is_integer()) value = static_cast<double>(*node->value<int64_t>());
+  if (!value) fail(key, expected, describe_node(*node));
+  if (!range.contains(*value)) fail(key, expected, format_number(*value));
+  return *value;
+}
+
+double Section::number(const std::string& key, double default_value, Range range, const std::string& unit) const {
+  if (!has(key)) {
+    document_->impl_->known_sections.insert(name_);
+    document_->impl_->read_keys.insert(name_ + "." + key);
+    insert_default(document_->impl_->table, name_, key, default_value);
+    return default_value;
+  }
+  return required_number(key, range, unit);
+}
+
+long Section::required_integer(const std::string& key, long lower, long upper) const {
+  document_->impl_->known_sections.insert(name_);
+  document_->impl_->read_keys.insert(name_ + "." + key);
+  const toml::node* node = find_node(document_->impl_->table, name_, key);
+  const std::string expected = "an integer in [" + std::to_string(lower) + ", " + std::to_string(upper) + "]";
+  if (node == nullptr) {
+    throw CaseError(document_->source_ + ": required key '" + name_ + "." + key + "' is missing: expected " +
+                    expected);
+  }
+  if (!node->is_integer()) fail(key, expected, describe_node(*node));
+  const int64_t value = *node->value<int64_t>();
+  if (value < lower || value > upper) fail(key, expected, std::to_string(value));
+  return static_cast<long>(value);
+}
+
+long Section::integer(const std::string& key, long default_value, long lower, long upper) const {
+  if (!has(key)) {
+    document_->impl_->known_sections.insert(name_);
+    document_->impl_->read_keys.insert(name_ + "." + key);
+    insert_default(document_->impl_->table, name_, key, static_cast<int64_t>(default_value));
+    return default_value;
+  }
+  return required_integer(key, lower, upper);
+}
+
+bool Section::boolean(const std::string& key, bool default_value) const {
+  document_->impl_->known_sections.insert(name_);
+  document_->impl_->read_keys.insert(name_ + "." + key);
+  const toml::node* node = find_node(document_->impl_->table, name_, key);
+  if (node == nullptr) {
+    insert_default(document_->impl_->table, name_, key, default_value);
+    return default_value;
+  }
+  if (!node->is_boolean()) fail(key, "true or false", describe_node(*node));
+  return *node->value<bool>();
+}
+
+std::string Section::required_string(const std::string& key) const {
+  document_->impl_->known_sections.insert(name_);
+  document_->impl_->read_keys.insert(name_ + "." + key);
+  const toml::node* node = find_node(document_->impl_->table, name_, key);
+  if (node == nullptr) {
+    throw CaseError(document_->source_ + ": required key '" + name_ + "." + key +
+                    "' is missing: expected a string");
+  }
+  if (!node->is_string()) fail(key, "a string", describe_node(*node));
+  return *node->value<std::string>();
+}
+
+std::string Section::string(const std::string& key, const std::string& default_value) const {
+  if (!has(key)) {
+    document_->impl_->known_sections.insert(name_);
+    document_->impl_->read_keys.insert(name_ + "." + key);
+    insert_default(document_->impl_->table, name_, key, default_value);
+    return default_value;
+  }
+  return required_string(key);
+}
+
+std::string Section::choice(const std::string& key, const std::string& default_value,
+                            const std::vector<std::string>& choices) const {
+  std::string expected = "one of";
+  for (std::size_t i = 0; i < choices.size(); ++i) expected += (i ? ", \"" : " \"") + choices[i] + "\"";
+  const std::string value = string(key, default_value);
+  for (const auto& c : choices) {
+    if (c == value) return value;
+  }
+  fail(key, expected, "\"" + value + "\"");
+}
+
+std::vector<double> Section::numbers(const std::string& key, const std::vector<double>& default_value, Range range,
+                                     const std::string& unit) const {
+  document_->impl_->known_sections.insert(name_);
+  document_->impl_->read_keys.insert(name_ + "." + key);
+  const toml::node* node = find_node(document_->impl_->table, name_, key);
+  const std::string expected = "an array of " + range.describe() + (unit.empty() ? "" : " [" + unit + "]");
+  if (node == nullptr) {
+    toml::array array;
+    for (double v : default_value) array.push_back(v);
+    insert_default(document_->impl_->table, name_, key, array);
+    return default_value;
+  }
+  const toml::array* array = node->as_array();
+  if (array == nullptr) fail(key, expected, describe_node(*node));
+  std::vector<double> values;
+  for (const auto& element : *array) {
+    std::optional<double> v;
+    if (element.is_floating_point()) v = *element.value<double>();
+    if (element.is_integer()) v = static_cast<double>(*element.value<int64_t>());
+    if (!v) fail(key, expected, "an element that is " + describe_node(element));
+    if (!range.contains(*v)) fail(key, expected, "the element " + format_number(*v));
+    values.push_back(*v);
+  }
+  return values;
+}
+
+// ---------------------------------------------------------------------------------------------
+// CaseDocument
+
+CaseDocument::CaseDocument() : impl_(std::make_unique<Impl>()) {}
+CaseDocument::CaseDocument(CaseDocument&&) noexcept = default;
+CaseDocument& CaseDocument::operator=(CaseDocument&&) noexcept = default;
+CaseDocument::~CaseDocument() = default;
+
+CaseDocument CaseDocument::from_string(const std::string& text, const std::string& source_name) {
+  CaseDocument document;
+  document.source_ = source_name;
+  try {
+    document.impl_->table = toml::parse(text, source_name);
+  } catch (const toml::parse_error& error) {
+    std::ostringstream out;
+    out << source_name << ":" << error.source().begin.line << ": TOML syntax error: " << error.description();
+    throw CaseError(out.str());
+  }
+  return document;
+}
+
+CaseDocument CaseDocument::from_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(path + ": cannot open the case file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return from_string(buffer.str(), path);
+}
+
+void CaseDocument::apply_override(const std::string& assignment) {
+  const auto equals = assignment.find('=');
+  const std::string path = assignment.substr(0, equals);
+  if (equals == std::string::npos || path.empty() || path.find('.') == std::string::npos) {
+    throw CaseError("--set " + assignment + ": expected section.key=value, found no '=' or no section");
+  }
+  const std::string section = path.substr(0, path.find('.'));
+  const std::string key = path.substr(path.find('.') + 1);
+  if (key.empty() || key.find('.') != std::string::npos) {
+    throw CaseError("--set " + assignment + ": expected section.key=value with one dot, found '" + path + "'");
+  }
+  toml::table parsed = parse_override_value(assignment.substr(equals + 1));
+  auto* sec = impl_->table.get_as<toml::table>(section);
+  if (sec == nullptr) {
+    impl_->table.insert(section, toml::table{});
+    sec = impl_->table.get_as<toml::table>(section);
+  }
+  sec->insert_or_assign(key, std::move(*parsed.get("v")));
+}
+
+Section CaseDocument::section(const std::string& name) {
+  impl_->known_sections.insert(name);
+  return Section(*this, name);
+}
+
+bool CaseDocument::has_section(const std::string& name) const {
+  return impl_->table.get_as<toml::table>(name) != nullptr;
+}
+
+void CaseDocument::reject_unknown_keys() const {
+  for (const auto& [section_key, node] : impl_->table) {
+    const std::string section(section_key.str());
+    const auto* sec = node.as_table();
+    if (sec == nullptr) {
+      throw CaseError(location(source_, &node) + ": key '" + section +
+                      "': expected a [table] (every key belongs to a section such as [case]), found " +
+                      describe_node(node));
+    }
+    if (impl_->known_sections.count(section) == 0) {
+      throw CaseError(location(source_, &node) + ": unknown section [" + section + "]");
+    }
+    for (const auto& [key, value] : *sec) {
+      const std::string full = section + "." + std::string(key.str());
+      if (impl_->read_keys.count(full) == 0) {
+        throw CaseError(location(source_, &value) + ": unknown key '" + full + "' (misspelt, or not used by this case)");
+      }
+    }
+  }
+}
+
+std::string CaseDocument::effective_text() const {
+  std::ostringstream out;
+  out << toml::toml_formatter{impl_->table, toml::toml_formatter::default_flags |
+                                                toml::format_flags::relaxed_float_precision};
+  return out.str() + "\n";
+}
+
+}  // namespace runout::common

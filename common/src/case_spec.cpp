@@ -1,0 +1,116 @@
+// Reads the physics tables of a case (see case_spec.hpp) and the column geometry.
+#include "runout/common/case_spec.hpp"
+
+#include <cmath>
+
+#include "runout/common/case_document.hpp"
+
+namespace runout::common {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+rheology::RegularisationKind regularisation_kind(const std::string& name) {
+  using rheology::RegularisationKind;
+  if (name == "none") return RegularisationKind::none;
+  if (name == "viscosity_cap") return RegularisationKind::viscosity_cap;
+  if (name == "partial_barker_gray") return RegularisationKind::partial_barker_gray;
+  return RegularisationKind::shear_rate_smoothing;
+}
+}  // namespace
+
+std::string to_string(Geometry geometry) {
+  return geometry == Geometry::planar ? "planar" : "axisymmetric";
+}
+
+double CaseSpec::slope_rad() const { return slope_deg * pi / 180.0; }
+
+double CaseSpec::gate_position_along_bed() const { return column.width / std::cos(slope_rad()); }
+
+double CaseSpec::initial_thickness(double s) const {
+  if (s < 0.0 || s > gate_position_along_bed()) return 0.0;
+  // Vertical extent above the bed point s: h_i + s sin(theta) (the top is horizontal, the bed
+  // descends); for a layer the bed-normal thickness is the vertical extent times cos(theta).
+  const double theta = slope_rad();
+  return (column.height + s * std::sin(theta)) * std::cos(theta);
+}
+
+double CaseSpec::initial_volume() const {
+  if (geometry == Geometry::axisymmetric) return pi * column.width * column.width * column.height;
+  // Trapezoid between the vertical walls: d_i h_i + d_i^2 tan(theta) / 2.
+  return column.width * column.height + 0.5 * column.width * column.width * std::tan(slope_rad());
+}
+
+CaseSpec read_case_spec(CaseDocument& document) {
+  CaseSpec spec;
+  spec.source_path = document.source();
+
+  // [case]
+  const Section c = document.section("case");
+  spec.name = c.required_string("name");
+  spec.reference = c.string("reference", "");
+  spec.geometry = c.choice("geometry", "planar", {"planar", "axisymmetric"}) == "planar" ? Geometry::planar
+                                                                                        : Geometry::axisymmetric;
+  spec.slope_deg = c.number("slope_deg", 0.0, Range::half_open(0.0, 90.0), "deg");
+  spec.gravity = c.number("gravity_m_s2", 9.81, Range::positive(), "m/s^2");
+  if (spec.geometry == Geometry::axisymmetric && spec.slope_deg != 0.0) {
+    c.fail("slope_deg", "0 for an axisymmetric case (a horizontal bed)", std::to_string(spec.slope_deg));
+  }
+
+  // [column]
+  const Section col = document.section("column");
+  spec.column.width = col.required_number("width_m", Range::positive(), "m");
+  spec.column.height = col.required_number("height_m", Range::positive(), "m");
+
+  // [material]: one material for both models.
+  const Section m = document.section("material");
+  auto& mat = spec.material;
+  mat.bulk_density = m.required_number("bulk_density", Range::positive(), "kg/m^3");
+  mat.mu_i.grain_density = m.required_number("grain_density", Range::positive(), "kg/m^3");
+  mat.mu_i.grain_diameter = m.required_number("grain_diameter_m", Range::positive(), "m");
+  mat.mu_i.mu_s = m.required_number("mu_s", Range::positive(), "");
+  mat.mu_i.mu_2 = m.required_number("mu_inf", Range::positive(), "");
+  mat.mu_i.inertial_number_0 = m.required_number("I0", Range::positive(), "");
+  mat.bed_friction_deg = m.required_number("bed_friction_deg", Range::half_open(0.0, 90.0), "deg");
+  mat.newtonian_viscosity = m.number("newtonian_viscosity_pa_s", 0.0, Range::non_negative(), "Pa s");
+  if (mat.mu_i.mu_2 < mat.mu_i.mu_s) {
+    m.fail("mu_inf", "a number >= mu_s = " + std::to_string(mat.mu_i.mu_s), std::to_string(mat.mu_i.mu_2));
+  }
+  if (mat.bulk_density > mat.mu_i.grain_density) {
+    m.fail("bulk_density", "at most grain_density = " + std::to_string(mat.mu_i.grain_density) +
+                               " (solid fraction phi = bulk/grain density <= 1)",
+           std::to_string(mat.bulk_density));
+  }
+  mat.mu_i.solid_fraction = mat.bulk_density / mat.mu_i.grain_density;
+  auto& reg = mat.regularisation;
+  reg.kind = regularisation_kind(
+      m.choice("regularisation", "shear_rate_smoothing",
+               {"none", "shear_rate_smoothing", "viscosity_cap", "partial_barker_gray"}));
+  reg.shear_rate_floor = m.number("shear_rate_floor_per_s", 1e-3, Range::non_negative(), "1/s");
+  reg.viscosity_max = m.number("viscosity_max_pa_s", 1e3, Range::positive(), "Pa s");
+  reg.pressure_floor = m.number("pressure_floor_pa", 0.0, Range::non_negative(), "Pa");
+  if (reg.kind == rheology::RegularisationKind::partial_barker_gray) {
+    reg.alpha_bg = m.number("barker_gray_alpha", 1.9, Range::positive(), "");
+    mat.mu_i.mu_inf_bg = m.number("barker_gray_mu_inf", 0.0, Range::non_negative(), "");
+  }
+
+  // [run]
+  const Section r = document.section("run");
+  spec.run.end_time = r.required_number("end_time_s", Range::positive(), "s");
+  spec.run.output_times = r.numbers("output_times_s", {}, Range::non_negative(), "s");
+  spec.run.write_fields = r.boolean("write_fields", true);
+  spec.run.write_time_series = r.boolean("write_time_series", true);
+  spec.run.time_series_interval = r.number("time_series_interval_s", 0.0, Range::non_negative(), "s");
+
+  // [diagnostics]
+  const Section d = document.section("diagnostics");
+  spec.diagnostics.front_thickness =
+      d.number("front_thickness_m", mat.mu_i.grain_diameter, Range::positive(), "m");
+  spec.diagnostics.stop_kinetic_fraction =
+      d.number("stop_kinetic_fraction", 1e-6, Range::open(0.0, 1.0), "");
+  spec.diagnostics.stop_hold_time =
+      d.number("stop_hold_time_s", 0.1 * std::sqrt(spec.column.height / spec.gravity), Range::non_negative(), "s");
+  return spec;
+}
+
+}  // namespace runout::common

@@ -1,0 +1,224 @@
+// ARKStep IMEX stepper with regularised friction (arkode_imex_stepper.hpp).
+
+#include "runout/sh/arkode_imex_stepper.hpp"
+
+#include <arkode/arkode_arkstep.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunmatrix/sunmatrix_band.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "runout/common/rheology/mu_i.hpp"
+#include "runout/common/run_control.hpp"
+
+namespace runout::sh {
+
+namespace rheology = common::rheology;
+
+struct ImexCallbacks {
+  static int explicit_rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user_data) {
+    auto* self = static_cast<ArkodeImexStepper*>(user_data);
+    self->operator_.evaluate(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+
+  static int implicit_rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user_data) {
+    auto* self = static_cast<ArkodeImexStepper*>(user_data);
+    const double* u = N_VGetArrayPointer(y);
+    double* f = N_VGetArrayPointer(ydot);
+    const long cells = self->operator_.grid().cells;
+    for (long i = 0; i < cells; ++i) {
+      double force, dh, dq;
+      self->friction(u[2 * i], u[2 * i + 1], force, dh, dq);
+      f[2 * i] = 0.0;
+      f[2 * i + 1] = force;
+    }
+    return 0;
+  }
+
+  static int jacobian(sunrealtype, N_Vector y, N_Vector, SUNMatrix jac, void* user_data, N_Vector,
+                      N_Vector, N_Vector) {
+    auto* self = static_cast<ArkodeImexStepper*>(user_data);
+    const double* u = N_VGetArrayPointer(y);
+    SUNMatZero(jac);
+    const long cells = self->operator_.grid().cells;
+    for (long i = 0; i < cells; ++i) {
+      double force, dh, dq;
+      self->friction(u[2 * i], u[2 * i + 1], force, dh, dq);
+      const sunindextype row = static_cast<sunindextype>(2 * i + 1);
+      SM_ELEMENT_B(jac, row, row - 1) = dh;
+      SM_ELEMENT_B(jac, row, row) = dq;
+    }
+    return 0;
+  }
+
+  // Round-off guard on accepted steps, as in the ERK stepper.
+  static int step_hook(sunrealtype, N_Vector y, void* user_data) {
+    auto* self = static_cast<ArkodeImexStepper*>(user_data);
+    double* u = N_VGetArrayPointer(y);
+    const long cells = self->operator_.grid().cells;
+    for (long i = 0; i < cells; ++i) {
+      const double h = u[2 * i];
+      if ((h < 0.0 && h >= -self->negative_tolerance_) || (h > 0.0 && h < self->flush_depth_)) {
+        u[2 * i] = 0.0;
+        u[2 * i + 1] = 0.0;
+        ++self->depth_clips_;
+      }
+    }
+    return 0;
+  }
+};
+
+namespace {
+N_Vector as_vector(void* vector) { return static_cast<N_Vector>(vector); }
+}  // namespace
+
+void ArkodeImexStepper::friction(double depth, double discharge, double& force,
+                                 double& d_force_d_depth, double& d_force_d_discharge) {
+  force = d_force_d_depth = d_force_d_discharge = 0.0;
+  if (!(depth > dry_depth_)) return;
+  const double eps_h = settings_.velocity_scale * depth;
+  const double norm = std::sqrt(discharge * discharge + eps_h * eps_h);
+  const double sign = discharge / norm;                              // sgn_eps
+  const double cube = norm * norm * norm;
+  const double d_sign_d_q = eps_h * eps_h / cube;
+  const double d_sign_d_h = -discharge * settings_.velocity_scale * eps_h / cube;
+  double mu = friction_.parameters.mu_s, d_mu_d_q = 0.0, d_mu_d_h = 0.0;
+  if (friction_.rate_dependent()) {
+    ++inertial_number_evaluations_;
+    const double inertial_number = rheology::depth_averaged_inertial_number(
+        friction_.parameters, discharge / depth, depth, normal_gravity_);
+    mu = rheology::friction_coefficient(friction_.parameters, inertial_number);
+    const double slope = rheology::dfriction_dI(friction_.parameters, inertial_number);
+    // I_bar = k |q| h^{-5/2}: dI/dq = I/q, dI/dh = -5/2 I/h.
+    if (discharge != 0.0) d_mu_d_q = slope * inertial_number / discharge;
+    d_mu_d_h = -2.5 * slope * inertial_number / depth;
+  }
+  const double g_n = normal_gravity_;
+  force = -mu * g_n * depth * sign;
+  d_force_d_discharge = -g_n * depth * (mu * d_sign_d_q + d_mu_d_q * sign);
+  d_force_d_depth = -g_n * (mu * sign + depth * mu * d_sign_d_h + depth * d_mu_d_h * sign);
+}
+
+ArkodeImexStepper::ArkodeImexStepper(SemiDiscreteOperator& op, BasalFriction friction,
+                                     double normal_gravity, double dry_depth,
+                                     ImexSettings settings,
+                                     const std::vector<double>& initial_state,
+                                     double initial_time)
+    : operator_(op),
+      friction_(friction),
+      normal_gravity_(normal_gravity),
+      dry_depth_(dry_depth),
+      settings_(settings),
+      time_(initial_time) {
+  const sunindextype size = static_cast<sunindextype>(initial_state.size());
+  SUNContext context = static_cast<SUNContext>(context_.get());
+  N_Vector y = N_VNew_Serial(size, context);
+  if (y == nullptr) throw common::SimulationError("savage_hutter: N_VNew_Serial failed");
+  state_vector_ = y;
+  std::copy(initial_state.begin(), initial_state.end(), N_VGetArrayPointer(y));
+  SUNMatrix matrix = SUNBandMatrix(size, 1, 1, context);
+  SUNLinearSolver solver = matrix ? SUNLinSol_Band(y, matrix, context) : nullptr;
+  matrix_ = matrix;
+  linear_solver_ = solver;
+  arkode_ = ARKStepCreate(&ImexCallbacks::explicit_rhs, &ImexCallbacks::implicit_rhs,
+                          initial_time, y, context);
+  if (matrix == nullptr || solver == nullptr || arkode_ == nullptr) {
+    if (arkode_) ARKStepFree(&arkode_);
+    if (solver) SUNLinSolFree(solver);
+    if (matrix) SUNMatDestroy(matrix);
+    N_VDestroy(y);
+    throw common::SimulationError("savage_hutter: creating ARKStep, band matrix or solver failed");
+  }
+  try {
+    check(ARKStepSetUserData(arkode_, this), "ARKStepSetUserData");
+    // Implicit table first (numerics.md §4.6).
+    check(ARKStepSetTableNum(arkode_, ARKODE_ARK324L2SA_DIRK_4_2_3, ARKODE_ARK324L2SA_ERK_4_2_3),
+          "ARKStepSetTableNum");
+    check(ARKStepSStolerances(arkode_, settings_.relative_tolerance, settings_.absolute_tolerance),
+          "ARKStepSStolerances");
+    check(ARKStepSetLinearSolver(arkode_, solver, matrix), "ARKStepSetLinearSolver");
+    check(ARKStepSetJacFn(arkode_, &ImexCallbacks::jacobian), "ARKStepSetJacFn");
+    check(ARKStepSetMaxNumSteps(arkode_, -1), "ARKStepSetMaxNumSteps");
+    check(ARKStepSetPostprocessStepFn(arkode_, &ImexCallbacks::step_hook),
+          "ARKStepSetPostprocessStepFn");
+    // h >= 0: the ARK explicit tableau is not SSP, so ARKODE must reject and shrink steps that
+    // would make a depth negative (constraint 1.0 = ">= 0" on every h entry, none on q).
+    N_Vector constraints = N_VClone(y);
+    double* c = N_VGetArrayPointer(constraints);
+    for (sunindextype k = 0; k < size; ++k) c[k] = (k % 2 == 0) ? 1.0 : 0.0;
+    const int flag = ARKStepSetConstraints(arkode_, constraints);
+    N_VDestroy(constraints);
+    check(flag, "ARKStepSetConstraints");
+  } catch (...) {
+    ARKStepFree(&arkode_);
+    SUNLinSolFree(solver);
+    SUNMatDestroy(matrix);
+    N_VDestroy(y);
+    throw;
+  }
+}
+
+ArkodeImexStepper::~ArkodeImexStepper() {
+  if (arkode_ != nullptr) ARKStepFree(&arkode_);
+  if (linear_solver_ != nullptr) SUNLinSolFree(static_cast<SUNLinearSolver>(linear_solver_));
+  if (matrix_ != nullptr) SUNMatDestroy(static_cast<SUNMatrix>(matrix_));
+  if (state_vector_ != nullptr) N_VDestroy(as_vector(state_vector_));
+}
+
+void ArkodeImexStepper::check(long flag, const char* call) const {
+  if (flag >= 0) return;
+  std::ostringstream message;
+  char* name = ARKStepGetReturnFlagName(flag);
+  message << "savage_hutter: ARKODE " << call << " returned " << (name ? name : "?") << " ("
+          << flag << ") at t = " << time_ << " s";
+  if (name) free(name);
+  throw common::SimulationError(message.str());
+}
+
+void ArkodeImexStepper::set_depth_guard(double negative_tolerance, double flush_depth) {
+  negative_tolerance_ = negative_tolerance;
+  flush_depth_ = flush_depth;
+}
+
+void ArkodeImexStepper::step(double dt) {
+  check(ARKStepSetMaxStep(arkode_, dt), "ARKStepSetMaxStep");
+  check(ARKStepSetStopTime(arkode_, time_ + dt), "ARKStepSetStopTime");
+  double reached = time_;
+  check(ARKStepEvolve(arkode_, time_ + dt, as_vector(state_vector_), &reached, ARK_ONE_STEP),
+        "ARKStepEvolve");
+  time_ = reached;
+}
+
+const double* ArkodeImexStepper::state() const {
+  return N_VGetArrayPointer(as_vector(state_vector_));
+}
+
+long ArkodeImexStepper::rhs_evaluations() const {
+  long explicit_evaluations = 0, implicit_evaluations = 0;
+  check(ARKStepGetNumRhsEvals(arkode_, &explicit_evaluations, &implicit_evaluations),
+        "ARKStepGetNumRhsEvals");
+  return explicit_evaluations;
+}
+
+long ArkodeImexStepper::steps() const {
+  long steps = 0;
+  check(ARKStepGetNumSteps(arkode_, &steps), "ARKStepGetNumSteps");
+  return steps;
+}
+
+std::map<std::string, double> ArkodeImexStepper::extra_counters() const {
+  long explicit_evaluations = 0, implicit_evaluations = 0, newton = 0, error_failures = 0;
+  check(ARKStepGetNumRhsEvals(arkode_, &explicit_evaluations, &implicit_evaluations),
+        "ARKStepGetNumRhsEvals");
+  check(ARKStepGetNumNonlinSolvIters(arkode_, &newton), "ARKStepGetNumNonlinSolvIters");
+  check(ARKStepGetNumErrTestFails(arkode_, &error_failures), "ARKStepGetNumErrTestFails");
+  return {{"implicit_rhs_evaluations", static_cast<double>(implicit_evaluations)},
+          {"newton_iterations", static_cast<double>(newton)},
+          {"error_test_failures", static_cast<double>(error_failures)}};
+}
+
+}  // namespace runout::sh

@@ -1,0 +1,33 @@
+#pragma once
+// Integral outputs of an ISPH run, in the definitions shared with the depth-averaged model.
+//
+//   E_k = sum_i m_i |v_i|^2 / 2,  E_g = sum_i m_i g Z_i,  E_m = E_k + E_g     Liang & He 2014 eqs. (28)–(30)
+// per unit width [J/m], Z the lab height above the foot of the back wall (the datum of
+// run_record.hpp): Z = -x sin(theta) + y cos(theta) in slope coordinates.
+// Thickness profile: bins of width `bin` along the bed from s = 0; in each bin the highest
+// particle centre plus dx/2 (the particle's own extent), 0 for an empty bin. The front is then
+// common::front_position of this profile. The paper's particle-based front (§3.1: "the position of
+// the particle that travels the shortest distance within this [single] layer") is ambiguous; the
+// reported particle_front is the foremost particle of the body connected to the back wall, gaps of
+// more than 2h along the bed cutting off saltating particles.
+
+#include <vector>
+
+#include "runout/common/run_record.hpp"
+#include "runout/sph/scene.hpp"
+
+namespace runout::sph {
+
+struct Energies {
+  double kinetic = 0.0, potential = 0.0, mass = 0.0;  // [J/m], [J/m], [kg/m]
+};
+
+Energies energies(const std::vector<Vec2>& position, const std::vector<Vec2>& velocity,
+                  double mass, double gravity, double slope_rad);
+
+common::DepthProfile thickness_profile(const std::vector<Vec2>& position, double spacing,
+                                       double bin, double length);
+
+double particle_front(const std::vector<Vec2>& position, double smoothing_length);
+
+}  // namespace runout::sph

@@ -1,0 +1,127 @@
+#pragma once
+// One ISPH run on a Scene: the time step of Liang & He 2014 §2 (design/numerics.md §1.1):
+//
+//  1. at x^n: neighbours, rho^n (eq. 12), D^n (eq. 22), eta^n from the rheology adapter with p^n;
+//  2. predictor, eqs. (8)–(10): v* = v^n + dt g [+ dt div(tau^n)/rho, eq. (11), predictor
+//     "explicit"], x* = x^n + (v^n + v*) dt/2;
+//  3. at x*: rho* (eq. 13), free surface (eqs. 23–27 corrected), PPE (eq. 18) with p = 0 on the
+//     surface and mirrored virtual particles at the walls;
+//  4. corrector, eq. (15): v^dagger = v* - dt grad p^{n+1}/rho (walls: Adami pressure);
+//  5. predictor "semi_implicit" (default): v^{n+1} = (I - dt L_eta^n)^-1 v^dagger, the frozen-eta
+//     Morris viscous step (numerics.md §1.11 option c); "explicit": v^{n+1} = v^dagger (eq. 19);
+//  6. x^{n+1} = x^n + (v^n + v^{n+1}) dt/2, eq. (20).
+//
+// deviation from numerics.md §1.11 (c): the implicit viscous step comes after the projection, not
+// before it. With eta ~ mu P/|gamma_dot| frozen from a state at rest (|gamma_dot| -> floor), an
+// implicit step before the projection holds the weight by viscous stress, the projection then
+// sees no compression, p -> 0, hence eta -> 0 at the next step: an on/off oscillation. After the
+// projection the pressure carries the weight and the viscous step only resists shear.
+//
+// Time step (numerics.md §1.11): dt = min(C_u h / max(U_max, sqrt(g H)), C_f sqrt(h/|a|_max),
+// [explicit: C_nu rho_0 h^2 / eta_max], max_time_step). The sqrt(g H) floor (H: initial height)
+// bounds the first steps from a state at rest.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "runout/common/rheology/material.hpp"
+#include "runout/sph/kernel.hpp"
+#include "runout/sph/options.hpp"
+#include "runout/sph/scene.hpp"
+#include "runout/sph/stress.hpp"
+
+namespace runout::sph {
+
+struct StepStatistics {
+  long ppe_iterations = 0;
+  double ppe_error = 0.0;
+  std::size_t ppe_unknowns = 0;
+  long viscous_iterations = 0;
+  std::size_t free_surface_count = 0;
+  double density_error_max = 0.0;   // max |rho*/rho_0 - 1| over interior (non-surface) particles
+  double density_error_mean = 0.0;
+};
+
+struct SolverTimers {
+  double neighbours = 0.0, predictor = 0.0, ppe_assembly = 0.0, ppe_solve = 0.0,
+         corrector = 0.0, viscous = 0.0;  // [s] wall time
+};
+
+// The PPE source a run uses: `automatic` is compression_only for the granular laws (a granular
+// material carries no tension; with the density-invariant source the kernel-sum deficits of
+// dilating or near-surface particles, divided by dt^2, become spurious pressure that the
+// pressure-dependent viscosity turns into jamming: measured on Group A a = 0.6 at dx = 1 mm,
+// E_k falls from 0.068 to 0.0005 J/m within 0.02 s and the runout is 0.022 m against 0.052 m)
+// and density_invariant (the paper) for newtonian fluids.
+// deviation from Liang & He 2014 (eq. 18 with the full density-invariant source).
+PpeSourceKind resolved_source(PpeSourceKind requested, common::rheology::RheologyKind kind);
+
+class IsphSolver {
+ public:
+  IsphSolver(Scene scene, const common::rheology::Material& material,
+             common::rheology::RheologyKind kind, const SphOptions& options);
+
+  // p = rho_0 |g_y| (top of the particle column above x - y): the warm start and initial state.
+  void set_hydrostatic_pressure();
+
+  // The step size allowed by the rules above, and which limit set it ("cfl", "force", "viscous", "cap").
+  double stable_time_step(std::string* limit = nullptr) const;
+  // Advances by dt. Throws common::SimulationError on NaN, a failed linear solve or a particle
+  // leaving the domain (message: particle index, position, quantity, time, step).
+  StepStatistics step(double dt);
+
+  // True once a fluid particle has passed Scene::channel_end (the run should end).
+  bool front_left_channel() const { return left_channel_; }
+
+  const Scene& scene() const { return scene_; }
+  const std::vector<Vec2>& positions() const { return position_; }
+  const std::vector<Vec2>& velocities() const { return velocity_; }
+  const std::vector<double>& pressure() const { return pressure_; }
+  const std::vector<char>& free_surface() const { return free_surface_; }
+  const std::vector<double>& density() const { return density_; }
+  const std::vector<double>& viscosity() const { return viscosity_; }
+  std::vector<Vec2>& mutable_velocities() { return velocity_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  double reference_density() const { return reference_density_; }
+  double particle_mass() const { return mass_; }
+  PpeSourceKind ppe_source() const { return source_; }
+  const CubicSplineKernel& kernel() const { return kernel_; }
+  const SolverTimers& timers() const { return timers_; }
+  long inertial_number_evaluations() const { return inertial_number_evaluations_; }
+  long ppe_iterations_total() const { return ppe_iterations_total_; }
+  long viscous_iterations_total() const { return viscous_iterations_total_; }
+  double max_density_error() const { return max_density_error_; }
+  long wall_contacts() const { return wall_contacts_; }
+
+ private:
+  [[noreturn]] void fail(std::size_t particle, const std::string& quantity, double value) const;
+  void check_state();
+  long enforce_wall_clearance();
+
+  Scene scene_;
+  SphOptions options_;
+  CubicSplineKernel kernel_;
+  RheologyAdapter adapter_;
+  common::rheology::RheologyKind kind_;
+  double mass_;
+  double reference_density_;
+  PpeSourceKind source_;
+  std::vector<Vec2> position_, velocity_;
+  std::vector<double> pressure_, density_, viscosity_;
+  std::vector<char> free_surface_;
+  double time_ = 0.0;
+  long steps_ = 0;
+  double max_acceleration_ = 0.0;
+  double max_viscosity_ = 0.0;
+  bool left_channel_ = false;
+  SolverTimers timers_;
+  long inertial_number_evaluations_ = 0;
+  long ppe_iterations_total_ = 0;
+  long viscous_iterations_total_ = 0;
+  double max_density_error_ = 0.0;
+  long wall_contacts_ = 0;
+};
+
+}  // namespace runout::sph

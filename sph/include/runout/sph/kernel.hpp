@@ -1,0 +1,63 @@
+#pragma once
+// 2-D cubic spline kernel (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30; Liang & He 2014 §2):
+//
+//   q = r/h,  W = sigma_2 f(q),  sigma_2 = 10/(7 pi h^2),  support 2h,
+//   f = 1 - 1.5 q^2 + 0.75 q^3      (0 <= q < 1)
+//     = 0.25 (2 - q)^3              (1 <= q < 2)
+//     = 0                           (q >= 2)
+//   dW/dr = (sigma_2/h) (-3 q + 2.25 q^2)   (q < 1),   -(0.75 sigma_2/h) (2 - q)^2   (1 <= q < 2)
+//
+// grad_a W_ab = (x_ab / r_ab) dW/dr with x_ab = x_a - x_b; dW/dr < 0, so the gradient points from
+// a towards b (design/numerics.md, notation). h = h_over_dx * dx with h_over_dx = 1.3 by default
+// (the paper gives no value; 1.2–1.33 is usual for this kernel, pairing sets in beyond ~1.5,
+// Dehnen & Aly 2012; design/numerics.md §1.3).
+
+#include <cmath>
+
+#include "runout/sph/vec2.hpp"
+
+namespace runout::sph {
+
+class CubicSplineKernel {
+ public:
+  explicit CubicSplineKernel(double smoothing_length)
+      : h_(smoothing_length), sigma_(10.0 / (7.0 * M_PI * smoothing_length * smoothing_length)) {}
+
+  double smoothing_length() const { return h_; }
+  double support_radius() const { return 2.0 * h_; }
+
+  // W(r, h) [1/m^2]
+  double value(double r) const {
+    const double q = r / h_;
+    if (q < 1.0) return sigma_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return sigma_ * 0.25 * t * t * t;
+    }
+    return 0.0;
+  }
+
+  // dW/dr [1/m^3] (<= 0)
+  double derivative(double r) const {
+    const double q = r / h_;
+    if (q < 1.0) return sigma_ / h_ * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -0.75 * sigma_ / h_ * t * t;
+    }
+    return 0.0;
+  }
+
+  // grad_a W_ab for x_ab = x_a - x_b [1/m^3]; zero at r = 0.
+  Vec2 gradient(Vec2 x_ab) const {
+    const double r = norm(x_ab);
+    if (r <= 0.0) return {};
+    return (derivative(r) / r) * x_ab;
+  }
+
+ private:
+  double h_;
+  double sigma_;
+};
+
+}  // namespace runout::sph

@@ -1,0 +1,74 @@
+#pragma once
+// Numerics of the ISPH model: the [sph] table of a case file. Every key except spacing_m is
+// defaulted; the defaults and ranges are those of read_options (options.cpp) and are printed
+// with the effective case. Design notes: design/numerics.md §1.
+
+#include <string>
+
+#include "runout/common/case_document.hpp"
+
+namespace runout::sph {
+
+enum class PredictorKind {
+  semi_implicit,  // gravity predictor, projection, then implicit frozen-eta Morris viscous step (default)
+  explicit_stress // Liang & He 2014 eqs. (8)–(11): explicit stress divergence in the predictor
+};
+enum class StressGradientKind {
+  symmetric,  // Liang & He 2014 eq. (11), Monaghan's symmetric form, no correction (default)
+  khayyer     // kernel-gradient correction L_a (Khayyer, Gotoh & Shao 2008; Bonet & Lok 1999)
+};
+
+enum class PpeSourceKind {
+  automatic,          // compression_only for the granular laws, density_invariant for newtonian (default)
+  density_invariant,  // (rho_0 - rho*)/(rho_0 dt^2), Liang & He 2014 eq. (18), Shao & Lo 2003 (default)
+  mixed,              // (rho^n - rho*)/(rho_0 dt^2) + alpha (rho_0 - rho^n)/(rho_0 dt^2), after Asai et al. 2012
+  compression_only    // min(0, rho_0 - rho*)/(rho_0 dt^2): no suction from kernel-sum deficits
+};
+enum class WallNeumannKind {
+  hydrostatic,  // mirrors carry p_b + rho_0 g.(x_mirror - x_b): dp/dn = rho_0 g.n, consistent with the
+                // gravity predictor (numerics.md §1.8 consistency caveat) (default)
+  zero          // mirrors carry p_b: dp/dn = 0 (Cummins & Rudman 1999, the paper)
+};
+
+std::string to_string(PredictorKind kind);        // "semi_implicit" | "explicit"
+std::string to_string(StressGradientKind kind);   // "symmetric" | "khayyer"
+std::string to_string(PpeSourceKind kind);        // "density_invariant" | "mixed"
+std::string to_string(WallNeumannKind kind);      // "hydrostatic" | "zero"
+
+struct SphOptions {
+  double spacing = 1e-3;    // dx [m], initial lattice spacing (key: spacing_m, required)
+  double h_over_dx = 1.3;   // smoothing length over spacing (key: h_over_dx, [1.0, 2.0])
+  double ppe_rtol = 1e-8;   // relative residual of the PPE CG solve (key: ppe_rtol)
+  long ppe_max_iterations = 20000;  // CG iteration cap of the PPE (key: ppe_max_iterations)
+  PpeSourceKind ppe_source = PpeSourceKind::automatic;  // key: ppe_source
+  double ppe_mixed_relaxation = 0.1;  // alpha of the mixed source, (0, 1] (key: ppe_mixed_relaxation)
+  WallNeumannKind wall_neumann = WallNeumannKind::hydrostatic;   // key: wall_neumann
+  double viscous_rtol = 1e-8;       // relative residual of the viscous CG solve (key: viscous_rtol)
+  double cfl = 0.1;                 // C_u of dt = C_u h / U_max (key: cfl, (0, 0.5])
+  double force_factor = 0.25;       // C_f of dt = C_f sqrt(h/|a|_max) (key: force_factor)
+  double viscous_factor = 0.125;    // C_nu of dt = C_nu rho h^2/eta_max, explicit only (key: viscous_factor)
+  double max_time_step = 0.0;       // [s], 0: no cap beyond the limits above (key: max_time_step_s)
+  PredictorKind predictor = PredictorKind::semi_implicit;          // key: predictor
+  StressGradientKind stress_gradient = StressGradientKind::symmetric;  // key: stress_gradient
+  double free_surface_threshold = 0.3;  // c_1 of h |sum V grad W| > c_1 (key: free_surface_threshold)
+  // If > 0: a particle with rho* > (1 + this) rho_0 is never free surface; 0: off (default)
+  // (key: free_surface_max_compression).
+  double free_surface_max_compression = 0.0;
+  double free_surface_cone_deg = 45.0;  // half-angle of the cone test, eq. (27) (key: free_surface_cone_deg)
+  // Confining pressure of free-surface particles in the rheology, in layers of rho_0 |g| dx
+  // (0.5: the overburden at the centre of the top layer; 0: the paper's p = 0) (key: surface_pressure_layers).
+  double surface_pressure_layers = 0.5;
+  bool shifting = false;            // Lind et al. 2012 particle shifting, shifting.hpp (key: shifting)
+  int wall_layers = 3;              // dummy layers, must cover 2h (key: wall_layers)
+  double channel_length = 0.0;      // [m] along the bed, 0: default of scene.cpp (key: channel_length_m)
+  double regularising_length2 = 0.01;  // eta^2 / h^2 of eq. (18) (epsilon^2 here) (key: ppe_epsilon2_over_h2)
+  // eta_eff is capped at this ratio times the grid viscosity rho_0 h sqrt(g h), so that the
+  // conditioning of the implicit viscous solve stays bounded (key: viscosity_ratio_cap).
+  double viscosity_ratio_cap = 1e6;
+  long max_steps = 5000000;         // guard against a collapsing time step (key: max_steps)
+  double profile_bin = 0.0;         // [m] bin width of the thickness profile, 0: dx (key: profile_bin_m)
+};
+
+SphOptions read_options(common::CaseDocument& document);
+
+}  // namespace runout::sph

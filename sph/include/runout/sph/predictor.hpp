@@ -1,0 +1,52 @@
+#pragma once
+// The shear-stress part of the momentum equation, two treatments (design/numerics.md §1.11).
+//
+// Explicit, Liang & He 2014 eqs. (8)–(11) (symmetric form of Monaghan 1992):
+//   dv_a/dt|_tau = sum_b m_b (tau_b/rho_b^2 + tau_a/rho_a^2) . grad_a W_ab,    tau = 2 eta D,
+// wall dummies carry tau = 0 (numerics.md §1.7 option a; the paper does not say); with the
+// Khayyer option grad_a W_ab -> (L_a + L_b)/2 grad_a W_ab, antisymmetric in (a, b) so that
+// linear momentum stays conserved (walls: L_b = L_a).
+//
+// Semi-implicit (option c of numerics.md §1.11), frozen eta from the start of the step, Morris,
+// Fox & Zhu 1997 (JCP 136) operator:
+//   (L_eta v)_a = sum_b m_b (eta_a + eta_b)/(rho_a rho_b) F_ab/(r_ab^2 + eps^2) (v_a - v_b),
+//   F_ab = x_ab . grad_a W_ab,   solve (I - dt L_eta) v^{n+1} = v^dagger per component by CG
+// (the matrix is symmetric for equal masses and SPD); wall dummies have v = 0 and eta_b = eta_a.
+// The Morris form drops div(eta grad v^T), non-zero where eta varies (documented limitation).
+
+#include <cstddef>
+#include <vector>
+
+#include "runout/sph/kernel.hpp"
+#include "runout/sph/neighbour_search.hpp"
+
+namespace runout::sph {
+
+// Acceleration of eq. (11) without gravity, for fluid targets. `density` has one entry per real
+// point (walls: rho_0); `stress` one per fluid particle (walls: 0). `correction` empty: symmetric.
+std::vector<Vec2> stress_acceleration(const std::vector<Vec2>& points,
+                                      const NeighbourList& neighbours, std::size_t fluid_count,
+                                      std::size_t real_count, double mass,
+                                      const std::vector<double>& density,
+                                      const std::vector<Tensor2>& stress,
+                                      const CubicSplineKernel& kernel,
+                                      const std::vector<Tensor2>& correction);
+
+struct LinearSolveReport {
+  long iterations = 0;
+  double error = 0.0;   // relative residual reached
+  bool success = true;
+};
+
+// In place: velocity[0, fluid_count) <- (I - dt L_eta)^-1 velocity. `density` per real point,
+// `viscosity` per fluid particle [Pa s]. Returns the summed iterations of both components.
+LinearSolveReport implicit_viscous_step(const std::vector<Vec2>& points,
+                                        const NeighbourList& neighbours, std::size_t fluid_count,
+                                        std::size_t real_count, double mass,
+                                        const std::vector<double>& density,
+                                        const std::vector<double>& viscosity,
+                                        const CubicSplineKernel& kernel, double epsilon2,
+                                        double dt, double rtol, long max_iterations,
+                                        std::vector<Vec2>& velocity);
+
+}  // namespace runout::sph

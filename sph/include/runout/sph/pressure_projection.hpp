@@ -1,0 +1,99 @@
+#pragma once
+// Pressure projection of the ISPH model (Liang & He 2014 eqs. 15–20; Cummins & Rudman 1999,
+// JCP 152; Shao & Lo 2003, Adv. Water Resour. 26).
+//
+// PPE, eq. (18), density-invariant source:
+//   sum_b c_ab (p_a - p_b) = (rho_0 - rho_a*)/(rho_0 dt^2),
+//   c_ab = 8 m_b F_ab / ((rho_a* + rho_b*)^2 (r_ab^2 + eps^2)) < 0,   F_ab = x_ab . grad_a W*_ab,
+// eps^2 = 0.01 h^2 (the paper's eta, "a small value"). Rows of free-surface particles (p = 0)
+// are eliminated (design/numerics.md §1.4), and the Neumann condition on the walls comes from
+// virtual particles mirroring the fluid across each wall plane and across the corners (double
+// mirror) which carry the parent's pressure and density; their coupling is written into the
+// parent's column, so the matrix is exactly symmetric for equal masses and -A is SPD: it is
+// solved with Eigen's ConjugateGradient<Lower|Upper, Jacobi> on -A with an explicit tolerance,
+// warm-started from the previous pressure; info() is checked by the caller every step.
+//
+// Corrector, eq. (15): dv_a,2 = -dt sum_b m_b (p_b/rho_b^2 + p_a/rho_a^2) grad_a W*_ab over
+// fluid and wall dummies. The paper does not say which pressure dummies carry; here it is
+// extrapolated from the fluid with the hydrostatic term (Adami, Hu & Adams 2012, JCP 231, fixed
+// walls): p_w = max(0, [sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf] / sum_f W_wf),
+// rho_w = rho_0 (clipped at 0: dummies above the fluid level must not attract surface particles).
+
+#include <cstddef>
+#include <vector>
+
+#include "runout/sph/kernel.hpp"
+#include "runout/sph/neighbour_search.hpp"
+#include "runout/sph/scene.hpp"
+
+namespace runout::sph {
+
+struct MirrorSet {
+  std::vector<Vec2> position;
+  std::vector<std::size_t> parent;  // fluid index
+};
+
+// Mirror images of the fluid particles within `radius` of a wall plane (and double mirrors at
+// corners where the particle is within `radius` of both planes).
+MirrorSet make_mirrors(const std::vector<Vec2>& fluid, const WallPlanes& planes, double radius);
+
+struct PpeReport {
+  long iterations = 0;
+  double error = 0.0;       // relative residual reached
+  bool success = true;
+  std::size_t unknowns = 0;
+  std::size_t floating = 0;     // unknowns of clusters without a p = 0 neighbour, set to p = 0
+  long non_finite_row = -1;      // an unknown whose right-hand side or warm start is not finite
+  double assembly_seconds = 0.0;
+  double solve_seconds = 0.0;
+};
+
+struct PpeInput {
+  const std::vector<Vec2>* points = nullptr;  // fluid*, wall, mirrors*
+  const NeighbourList* neighbours = nullptr;  // fluid targets
+  std::size_t fluid_count = 0;
+  std::size_t real_count = 0;                  // fluid + wall
+  const std::vector<std::size_t>* mirror_parent = nullptr;
+  double mass = 0.0;
+  const std::vector<double>* density = nullptr;  // rho* per fluid particle
+  double reference_density = 0.0;                // rho_0
+  // Mixed source (Asai et al. 2012 form, numerics.md §1.6): with rho^n given, the target density
+  // is rho^n + relaxation (rho_0 - rho^n): the compression of this step plus a fraction of the
+  // accumulated error. nullptr: density-invariant (the paper), target rho_0.
+  const std::vector<double>* previous_density = nullptr;
+  double relaxation = 1.0;
+  // Mirrors carry p_b + rho_0 g.(x_mirror - x_b) (hydrostatic extension, dp/dn = rho_0 g.n) instead
+  // of p_b (dp/dn = 0).
+  bool hydrostatic_mirrors = false;
+  // Source min(0, target - rho*): only compression drives the pressure.
+  bool compression_only = false;
+  Vec2 gravity{};
+  const std::vector<char>* free_surface = nullptr;
+  const CubicSplineKernel* kernel = nullptr;
+  double epsilon2 = 0.0;                         // eps^2 [m^2]
+  double dt = 0.0;
+  double rtol = 1e-8;
+  long max_iterations = 10000;
+};
+
+// Solves eq. (18); `pressure` (per fluid particle) is the warm start on entry and p^{t+1} on exit
+// (exactly 0 on the free surface).
+PpeReport solve_pressure_poisson(const PpeInput& input, std::vector<double>& pressure);
+
+// Adami et al. 2012 pressure of the wall dummies [wall_begin, wall_begin + wall_count) of `points`
+// from their fluid neighbours (`wall_neighbours` has the walls as targets).
+std::vector<double> wall_pressure(const std::vector<Vec2>& points,
+                                  const NeighbourList& wall_neighbours, std::size_t fluid_count,
+                                  std::size_t wall_count, const std::vector<double>& pressure,
+                                  const std::vector<double>& density, Vec2 gravity,
+                                  const CubicSplineKernel& kernel);
+
+// -(grad p / rho)_a of eq. (15) for fluid targets; `pressure` and `density` per real point.
+std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
+                                        const NeighbourList& neighbours, std::size_t fluid_count,
+                                        std::size_t real_count, double mass,
+                                        const std::vector<double>& density,
+                                        const std::vector<double>& pressure,
+                                        const CubicSplineKernel& kernel);
+
+}  // namespace runout::sph

@@ -1,0 +1,68 @@
+#pragma once
+// Initial particle arrangement of a planar ISPH run, in slope-aligned coordinates: x along the
+// bed from the foot of the back wall [m], y normal to the bed [m]; gravity is rotated,
+// g = (g sin(theta), -g cos(theta)), so the bed is the plane y = 0 for every slope.
+//
+// Fluid particles sit on a square lattice ((i + 1/2) dx, (j + 1/2) dx) (Liang & He 2014 §3:
+// "initially arranged in a regular square lattice"), each of mass m = rho dx^2 per unit width.
+// Walls are layers of fixed dummy particles on the same lattice continued below y = 0 (bed), left
+// of x = x_left (back wall) and right of x = x_right (closed boxes in tests); the wall surface is
+// half a spacing from the first dummy row, at the planes the PPE mirrors across
+// (Cummins & Rudman 1999; design/numerics.md §1.4, §1.8).
+//
+// deviation from Liang & He 2014 / case_spec.hpp: on an inclined bed the back wall of the lab is
+// vertical; here it is perpendicular to the bed at s = 0. The column is the lab column
+// (0 <= s <= d_i / cos(theta), bed-normal thickness CaseSpec::initial_thickness(s)) cut off by
+// that perpendicular wall, so the small wedge between the vertical lab wall and the bed normal
+// (area h_i^2 tan(theta)/2 ... per unit width, order theta h_i^2) is missing and the back wall
+// leans down-slope by theta. The particle mass is the true one, the initial volume is reported.
+
+#include <cstddef>
+#include <vector>
+
+#include "runout/common/case_spec.hpp"
+#include "runout/sph/options.hpp"
+#include "runout/sph/vec2.hpp"
+
+namespace runout::sph {
+
+// Planes of the walls (in slope coordinates), used for the PPE mirrors.
+struct WallPlanes {
+  bool has_bed = true;     // y = 0 for bed_x_min <= x <= bed_x_max
+  double bed_x_min = -1e300;
+  double bed_x_max = 1e300;
+  bool has_left = false;   // x = left_x for y >= 0
+  double left_x = 0.0;
+  bool has_right = false;  // x = right_x for y >= 0
+  double right_x = 0.0;
+};
+
+struct Scene {
+  std::vector<Vec2> fluid;            // initial fluid positions [m]
+  std::vector<Vec2> wall;             // dummy wall particles [m], v = 0 always
+  WallPlanes planes;
+  Vec2 gravity{0.0, -9.81};           // in slope coordinates [m/s^2]
+  double slope_rad = 0.0;             // theta, for lab heights (energies) [rad]
+  double spacing = 1e-3;              // dx [m]
+  double bulk_density = 1000.0;       // nominal rho [kg/m^3], m = rho dx^2
+  double height_scale = 0.1;          // H, initial fluid height for velocity floors [m]
+  // A fluid particle beyond this x ends the run (the front left the channel) [m].
+  double channel_end = 1e300;
+  // Particles outside this box are an instability [m].
+  double x_min = -1e300, x_max = 1e300, y_min = -1e300, y_max = 1e300;
+  double particle_mass() const { return bulk_density * spacing * spacing; }
+};
+
+// Lattice helpers (fluid or wall): all centres ((i+1/2) dx, (j+1/2) dx) inside [x0,x1)x[y0,y1).
+void add_lattice_block(std::vector<Vec2>& points, double x0, double x1, double y0, double y1,
+                       double spacing);
+// Dummy layers for the wall planes in `scene.planes` up to height `wall_top` [m].
+void add_walls(Scene& scene, int layers, double wall_top);
+
+// The column collapse of a case: back wall at s = 0, bed to the channel end, gate removed at t = 0.
+Scene build_collapse_scene(const common::CaseSpec& spec, const SphOptions& options);
+
+// Channel length used for a case (options.channel_length, or the documented default) [m].
+double channel_length_for(const common::CaseSpec& spec, const SphOptions& options);
+
+}  // namespace runout::sph

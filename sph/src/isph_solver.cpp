@@ -1,0 +1,366 @@
+// One ISPH run on a Scene (see isph_solver.hpp).
+
+#include "runout/sph/isph_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "runout/common/run_control.hpp"
+#include "runout/sph/density.hpp"
+#include "runout/sph/free_surface.hpp"
+#include "runout/sph/neighbour_search.hpp"
+#include "runout/sph/predictor.hpp"
+#include "runout/sph/pressure_projection.hpp"
+#include "runout/sph/shifting.hpp"
+
+namespace runout::sph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double grid_viscosity(double density, double h, double g) { return density * h * std::sqrt(g * h); }
+
+}  // namespace
+
+PpeSourceKind resolved_source(PpeSourceKind requested, common::rheology::RheologyKind kind) {
+  if (requested != PpeSourceKind::automatic) return requested;
+  return kind == common::rheology::RheologyKind::newtonian ? PpeSourceKind::density_invariant
+                                                           : PpeSourceKind::compression_only;
+}
+
+namespace {
+
+}  // namespace
+
+IsphSolver::IsphSolver(Scene scene, const common::rheology::Material& material,
+                       common::rheology::RheologyKind kind, const SphOptions& options)
+    : scene_(std::move(scene)),
+      options_(options),
+      kernel_(options.h_over_dx * scene_.spacing),
+      adapter_(material, kind,
+               options.viscosity_ratio_cap *
+                   grid_viscosity(scene_.bulk_density, options.h_over_dx * scene_.spacing,
+                                  norm(scene_.gravity))),
+      kind_(kind),
+      mass_(scene_.particle_mass()),
+      reference_density_(lattice_reference_density(kernel_, scene_.spacing, mass_)),
+      source_(resolved_source(options.ppe_source, kind)) {
+  position_ = scene_.fluid;
+  const std::size_t n = position_.size();
+  velocity_.assign(n, Vec2{});
+  pressure_.assign(n, 0.0);
+  density_.assign(n, reference_density_);
+  viscosity_.assign(n, 0.0);
+  free_surface_.assign(n, 0);
+  max_acceleration_ = norm(scene_.gravity);
+}
+
+void IsphSolver::set_hydrostatic_pressure() {
+  // Column top per lattice column of width dx (the initial state is a lattice).
+  std::map<long, double> top;
+  for (const Vec2& p : position_) {
+    const long column = static_cast<long>(std::floor(p.x / scene_.spacing));
+    auto it = top.find(column);
+    if (it == top.end()) top[column] = p.y;
+    else it->second = std::max(it->second, p.y);
+  }
+  const double g_normal = std::abs(scene_.gravity.y);
+  for (std::size_t a = 0; a < position_.size(); ++a) {
+    const long column = static_cast<long>(std::floor(position_[a].x / scene_.spacing));
+    const double surface = top[column] + 0.5 * scene_.spacing;
+    pressure_[a] = reference_density_ * g_normal * std::max(0.0, surface - position_[a].y);
+  }
+}
+
+double IsphSolver::stable_time_step(std::string* limit) const {
+  const double h = kernel_.smoothing_length();
+  double speed = std::sqrt(norm(scene_.gravity) * scene_.height_scale);
+  for (const Vec2& v : velocity_) speed = std::max(speed, norm(v));
+  double dt = options_.cfl * h / speed;
+  std::string active = "cfl";
+  const double acceleration = std::max(max_acceleration_, 1e-12);
+  const double dt_force = options_.force_factor * std::sqrt(h / acceleration);
+  if (dt_force < dt) { dt = dt_force; active = "force"; }
+  if (options_.predictor == PredictorKind::explicit_stress) {
+    // eta_eff decreases with |gamma_dot|, so its value at |gamma_dot| = 0 (the regularisation's
+    // floor or cap) bounds it for any shear rate the step may produce.
+    double eta_max = max_viscosity_;
+    for (double p : pressure_) eta_max = std::max(eta_max, adapter_.viscosity(0.0, p));
+    const double dt_viscous = eta_max > 0.0
+                                  ? options_.viscous_factor * reference_density_ * h * h / eta_max
+                                  : dt;
+    if (dt_viscous < dt) { dt = dt_viscous; active = "viscous"; }
+  }
+  if (options_.max_time_step > 0.0 && options_.max_time_step < dt) {
+    dt = options_.max_time_step;
+    active = "cap";
+  }
+  if (limit) *limit = active;
+  return dt;
+}
+
+void IsphSolver::fail(std::size_t particle, const std::string& quantity, double value) const {
+  std::ostringstream message;
+  message << "sph: particle " << particle << " (x = " << position_[particle].x
+          << " m, y = " << position_[particle].y << " m): " << quantity << " = " << value
+          << " at t = " << time_ << " s (step " << steps_ << ")";
+  throw common::SimulationError(message.str());
+}
+
+long IsphSolver::enforce_wall_clearance() {
+  // Safeguard, not in the paper: a particle closer to a wall plane than a quarter spacing (the
+  // first lattice row sits at half a spacing) is put back to that distance and loses its velocity
+  // towards the wall. Thin free-surface layers (p = 0) are held by the wall pressure alone, which
+  // the cubic-spline gradient (vanishing at r -> 0) cannot always do. Counted in "wall_contacts".
+  const WallPlanes& w = scene_.planes;
+  const double clearance = 0.25 * scene_.spacing;
+  long contacts = 0;
+  for (std::size_t a = 0; a < position_.size(); ++a) {
+    Vec2& x = position_[a];
+    Vec2& v = velocity_[a];
+    if (w.has_bed && x.y < clearance && x.x >= w.bed_x_min && x.x <= w.bed_x_max) {
+      x.y = clearance;
+      v.y = std::max(v.y, 0.0);
+      ++contacts;
+    }
+    if (w.has_left && x.x < w.left_x + clearance && x.y > 0.0) {
+      x.x = w.left_x + clearance;
+      v.x = std::max(v.x, 0.0);
+      ++contacts;
+    }
+    if (w.has_right && x.x > w.right_x - clearance && x.y > 0.0) {
+      x.x = w.right_x - clearance;
+      v.x = std::min(v.x, 0.0);
+      ++contacts;
+    }
+  }
+  return contacts;
+}
+
+void IsphSolver::check_state() {
+  const Scene& s = scene_;
+  for (std::size_t a = 0; a < position_.size(); ++a) {
+    const Vec2 p = position_[a], v = velocity_[a];
+    if (!std::isfinite(p.x)) fail(a, "x", p.x);
+    if (!std::isfinite(p.y)) fail(a, "y", p.y);
+    if (!std::isfinite(v.x)) fail(a, "u", v.x);
+    if (!std::isfinite(v.y)) fail(a, "v", v.y);
+    if (!std::isfinite(pressure_[a])) fail(a, "pressure", pressure_[a]);
+    if (p.x < s.x_min || p.x > s.x_max) fail(a, "x outside the domain", p.x);
+    if (p.y < s.y_min || p.y > s.y_max) fail(a, "y outside the domain", p.y);
+    if (p.x > s.channel_end) left_channel_ = true;
+  }
+}
+
+StepStatistics IsphSolver::step(double dt) {
+  StepStatistics stats;
+  const std::size_t nf = position_.size();
+  const std::size_t nw = scene_.wall.size();
+  const std::size_t nr = nf + nw;
+  const double h = kernel_.smoothing_length();
+  const double radius = kernel_.support_radius();
+  const bool khayyer = options_.stress_gradient == StressGradientKind::khayyer;
+  const long nl = static_cast<long>(nf);
+
+  // 1. State at x^n.
+  auto start = Clock::now();
+  std::vector<Vec2> points(position_);
+  points.insert(points.end(), scene_.wall.begin(), scene_.wall.end());
+  const NeighbourList list = find_neighbours(points, 0, nf, radius);
+  timers_.neighbours += seconds_since(start);
+
+  start = Clock::now();
+  density_ = kernel_density(points, list, nf, nr, mass_, kernel_);
+  std::vector<double> density_all(density_);
+  density_all.resize(nr, reference_density_);
+  std::vector<double> volume(nr);
+  for (std::size_t b = 0; b < nr; ++b) volume[b] = mass_ / density_all[b];
+  std::vector<Vec2> velocity_all(velocity_);
+  velocity_all.resize(nr, Vec2{});
+  const std::vector<Tensor2> correction =
+      khayyer ? kernel_correction(points, list, nf, nr, volume, kernel_) : std::vector<Tensor2>{};
+  const std::vector<Tensor2> rate =
+      strain_rate(points, velocity_all, list, nf, nr, volume, kernel_, correction);
+  // Pressure handed to the rheology: a free-surface particle carries p = 0 at its centre in the
+  // PPE, but its centre lies half a spacing below the surface it represents, so its confining
+  // pressure is rho_0 |g| dx/2; with P = 0 the surface layer and thin fronts would be frictionless.
+  // deviation from Liang & He 2014 (no treatment given); SphOptions::surface_pressure_layers.
+  std::vector<double> rheology_pressure(pressure_);
+  const double surface_pressure =
+      options_.surface_pressure_layers * reference_density_ * norm(scene_.gravity) * scene_.spacing;
+  for (std::size_t a = 0; a < nf; ++a)
+    rheology_pressure[a] = std::max(rheology_pressure[a], free_surface_[a] ? surface_pressure : 0.0);
+  viscosity_ = effective_viscosities(rate, rheology_pressure, adapter_, &inertial_number_evaluations_);
+  max_viscosity_ = 0.0;
+  for (double eta : viscosity_) max_viscosity_ = std::max(max_viscosity_, eta);
+
+  // 2. Predictor, eqs. (8)–(10).
+  std::vector<Vec2> velocity_star(nf);
+  std::vector<Vec2> stress_acc(nf, Vec2{});
+  if (options_.predictor == PredictorKind::explicit_stress && max_viscosity_ > 0.0) {
+    std::vector<Tensor2> stress(nf);
+    for (std::size_t a = 0; a < nf; ++a) stress[a] = (2.0 * viscosity_[a]) * rate[a];
+    stress_acc = stress_acceleration(points, list, nf, nr, mass_, density_all, stress, kernel_,
+                                     correction);
+  }
+  std::vector<Vec2> position_star(nf);
+#pragma omp parallel for schedule(static)
+  for (long ia = 0; ia < nl; ++ia) {
+    const std::size_t a = static_cast<std::size_t>(ia);
+    velocity_star[a] = velocity_[a] + dt * (scene_.gravity + stress_acc[a]);
+    position_star[a] = position_[a] + (0.5 * dt) * (velocity_[a] + velocity_star[a]);
+  }
+  timers_.predictor += seconds_since(start);
+
+  // 3. At x*: mirrors, neighbours, rho*, free surface, PPE.
+  start = Clock::now();
+  const MirrorSet mirrors = make_mirrors(position_star, scene_.planes, radius);
+  std::vector<Vec2> points_star(position_star);
+  points_star.insert(points_star.end(), scene_.wall.begin(), scene_.wall.end());
+  points_star.insert(points_star.end(), mirrors.position.begin(), mirrors.position.end());
+  const NeighbourList list_star = find_neighbours(points_star, 0, nf, radius);
+  const NeighbourList wall_list = find_neighbours(points_star, nf, nw, radius);
+  timers_.neighbours += seconds_since(start);
+
+  start = Clock::now();
+  const std::vector<double> density_star =
+      kernel_density(points_star, list_star, nf, nr, mass_, kernel_);
+  std::vector<double> volume_star(nr, mass_ / reference_density_);
+  for (std::size_t a = 0; a < nf; ++a) volume_star[a] = mass_ / density_star[a];
+  FreeSurfaceParameters surface_parameters;
+  surface_parameters.threshold = options_.free_surface_threshold;
+  surface_parameters.cone_cos = std::cos(options_.free_surface_cone_deg * M_PI / 180.0);
+  free_surface_ = detect_free_surface(points_star, list_star, nf, nr, volume_star, kernel_,
+                                      surface_parameters);
+  // A compressed particle is not on a free surface, whatever its neighbourhood looks like: at a
+  // thin front the geometric test flags particles squeezed onto each other or onto the bed, and
+  // p = 0 would leave them clumped. They keep a PPE row (numerics.md §1.9: misclassification).
+  if (options_.free_surface_max_compression > 0.0)
+    for (std::size_t a = 0; a < nf; ++a)
+      if (free_surface_[a] &&
+          density_star[a] > (1.0 + options_.free_surface_max_compression) * reference_density_)
+        free_surface_[a] = 0;
+
+  PpeInput ppe;
+  ppe.points = &points_star;
+  ppe.neighbours = &list_star;
+  ppe.fluid_count = nf;
+  ppe.real_count = nr;
+  ppe.mirror_parent = &mirrors.parent;
+  ppe.mass = mass_;
+  ppe.density = &density_star;
+  ppe.reference_density = reference_density_;
+  ppe.gravity = scene_.gravity;
+  ppe.hydrostatic_mirrors = options_.wall_neumann == WallNeumannKind::hydrostatic;
+  ppe.compression_only = source_ == PpeSourceKind::compression_only;
+  if (source_ == PpeSourceKind::mixed) {
+    ppe.previous_density = &density_;
+    ppe.relaxation = options_.ppe_mixed_relaxation;
+  }
+  ppe.free_surface = &free_surface_;
+  ppe.kernel = &kernel_;
+  ppe.epsilon2 = options_.regularising_length2 * h * h;
+  ppe.dt = dt;
+  ppe.rtol = options_.ppe_rtol;
+  ppe.max_iterations = options_.ppe_max_iterations;
+  timers_.corrector += seconds_since(start);
+  const PpeReport report = solve_pressure_poisson(ppe, pressure_);
+  timers_.ppe_assembly += report.assembly_seconds;
+  timers_.ppe_solve += report.solve_seconds;
+  if (report.non_finite_row >= 0) {
+    std::size_t particle = 0;
+    for (std::size_t a = 0, k = 0; a < nf; ++a)
+      if (!free_surface_[a] && static_cast<long>(k++) == report.non_finite_row) particle = a;
+    fail(particle, "PPE right-hand side or pressure (rho* = " + std::to_string(density_star[particle]) + ")",
+         pressure_[particle]);
+  }
+  if (!report.success) {
+    std::ostringstream message;
+    message << "sph: pressure Poisson solve failed at t = " << time_ << " s (step " << steps_
+            << "): " << report.iterations << " CG iterations, relative residual " << report.error
+            << " > ppe_rtol = " << options_.ppe_rtol << " (" << report.unknowns << " unknowns)";
+    throw common::SimulationError(message.str());
+  }
+  stats.ppe_iterations = report.iterations;
+  stats.ppe_error = report.error;
+  stats.ppe_unknowns = report.unknowns;
+  ppe_iterations_total_ += report.iterations;
+
+  // 4. Corrector, eq. (15) and (19).
+  start = Clock::now();
+  std::vector<double> pressure_all(pressure_);
+  const std::vector<double> wall_p = wall_pressure(points_star, wall_list, nf, nw, pressure_,
+                                                   density_star, scene_.gravity, kernel_);
+  pressure_all.insert(pressure_all.end(), wall_p.begin(), wall_p.end());
+  std::vector<double> density_star_all(density_star);
+  density_star_all.resize(nr, reference_density_);
+  const std::vector<Vec2> pressure_acc = pressure_acceleration(
+      points_star, list_star, nf, nr, mass_, density_star_all, pressure_all, kernel_);
+  std::vector<Vec2> velocity_new(nf);
+  for (std::size_t a = 0; a < nf; ++a) velocity_new[a] = velocity_star[a] + dt * pressure_acc[a];
+  timers_.corrector += seconds_since(start);
+
+  // 5. Implicit viscous step (semi-implicit predictor).
+  if (options_.predictor == PredictorKind::semi_implicit && max_viscosity_ > 0.0) {
+    start = Clock::now();
+    const LinearSolveReport viscous = implicit_viscous_step(
+        points, list, nf, nr, mass_, density_all, viscosity_, kernel_,
+        options_.regularising_length2 * h * h, dt, options_.viscous_rtol,
+        options_.ppe_max_iterations, velocity_new);
+    timers_.viscous += seconds_since(start);
+    if (!viscous.success) {
+      std::ostringstream message;
+      message << "sph: implicit viscous solve failed at t = " << time_ << " s (step " << steps_
+              << "): " << viscous.iterations << " CG iterations, relative residual "
+              << viscous.error << " (eta_max = " << max_viscosity_ << " Pa s)";
+      throw common::SimulationError(message.str());
+    }
+    stats.viscous_iterations = viscous.iterations;
+    viscous_iterations_total_ += viscous.iterations;
+  }
+
+  // 6. Positions, eq. (20).
+  double max_acceleration = 0.0;
+  for (std::size_t a = 0; a < nf; ++a) {
+    max_acceleration = std::max(max_acceleration, norm(velocity_new[a] - velocity_[a]) / dt);
+    position_[a] = position_[a] + (0.5 * dt) * (velocity_[a] + velocity_new[a]);
+    velocity_[a] = velocity_new[a];
+  }
+  max_acceleration_ = std::max(max_acceleration, 1e-3 * norm(scene_.gravity));
+  if (options_.shifting) {
+    std::vector<Vec2> shifted(position_);
+    shifted.insert(shifted.end(), scene_.wall.begin(), scene_.wall.end());
+    shift_particles(shifted, velocity_, list_star, nf, nr, free_surface_,
+                    scene_.spacing * scene_.spacing, scene_.spacing, dt, kernel_);
+    std::copy(shifted.begin(), shifted.begin() + static_cast<long>(nf), position_.begin());
+  }
+  wall_contacts_ += enforce_wall_clearance();
+
+  // Diagnostics of the projection: density error of the interior.
+  double error_sum = 0.0, error_max = 0.0;
+  std::size_t interior = 0;
+  for (std::size_t a = 0; a < nf; ++a) {
+    if (free_surface_[a]) { ++stats.free_surface_count; continue; }
+    const double e = std::abs(density_star[a] / reference_density_ - 1.0);
+    error_sum += e;
+    error_max = std::max(error_max, e);
+    ++interior;
+  }
+  stats.density_error_max = error_max;
+  stats.density_error_mean = interior ? error_sum / static_cast<double>(interior) : 0.0;
+  max_density_error_ = std::max(max_density_error_, error_max);
+
+  time_ += dt;
+  ++steps_;
+  check_state();
+  return stats;
+}
+
+}  // namespace runout::sph

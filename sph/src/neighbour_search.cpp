@@ -1,0 +1,100 @@
+// Cell-linked-list neighbour search (see neighbour_search.hpp).
+
+#include "runout/sph/neighbour_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace runout::sph {
+
+NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t first_target,
+                              std::size_t target_count, double radius) {
+  NeighbourList list;
+  list.first_target = first_target;
+  list.offsets.assign(target_count + 1, 0);
+  if (points.empty() || target_count == 0) return list;
+
+  double xmin = std::numeric_limits<double>::max(), ymin = xmin;
+  double xmax = -xmin, ymax = -xmin;
+  for (const Vec2& p : points) {
+    xmin = std::min(xmin, p.x); xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y); ymax = std::max(ymax, p.y);
+  }
+  if (!std::isfinite(xmin + xmax + ymin + ymax))
+    throw std::runtime_error("neighbour search: non-finite particle position");
+  const double cell = radius;
+  const long nx = static_cast<long>((xmax - xmin) / cell) + 1;
+  const long ny = static_cast<long>((ymax - ymin) / cell) + 1;
+  if (static_cast<double>(nx) * static_cast<double>(ny) > 5e7)
+    throw std::runtime_error("neighbour search: particles spread over too large a domain");
+  const std::size_t cell_count = static_cast<std::size_t>(nx * ny);
+
+  auto cell_of = [&](const Vec2& p, long& cx, long& cy) {
+    cx = std::min(nx - 1, static_cast<long>((p.x - xmin) / cell));
+    cy = std::min(ny - 1, static_cast<long>((p.y - ymin) / cell));
+  };
+
+  // Counting sort of points by cell; within a cell, ascending point index.
+  std::vector<std::size_t> cell_start(cell_count + 1, 0);
+  std::vector<std::size_t> point_cell(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    long cx, cy;
+    cell_of(points[i], cx, cy);
+    point_cell[i] = static_cast<std::size_t>(cy * nx + cx);
+    ++cell_start[point_cell[i] + 1];
+  }
+  for (std::size_t c = 0; c < cell_count; ++c) cell_start[c + 1] += cell_start[c];
+  std::vector<std::size_t> sorted(points.size());
+  {
+    std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t i = 0; i < points.size(); ++i) sorted[fill[point_cell[i]]++] = i;
+  }
+
+  const double radius2 = radius * radius;
+  auto gather = [&](std::size_t target, std::vector<std::size_t>& out) {
+    out.clear();
+    const Vec2 p = points[target];
+    long cx, cy;
+    cell_of(p, cx, cy);
+    for (long jy = std::max(0L, cy - 1); jy <= std::min(ny - 1, cy + 1); ++jy)
+      for (long jx = std::max(0L, cx - 1); jx <= std::min(nx - 1, cx + 1); ++jx) {
+        const std::size_t c = static_cast<std::size_t>(jy * nx + jx);
+        for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
+          const std::size_t j = sorted[k];
+          if (j == target) continue;
+          const Vec2 d = p - points[j];
+          if (d.x * d.x + d.y * d.y < radius2) out.push_back(j);
+        }
+      }
+    std::sort(out.begin(), out.end());
+  };
+
+  // Pass 1: counts; pass 2: fill. Both gather per target, so no shared writes.
+  const long n = static_cast<long>(target_count);
+#pragma omp parallel
+  {
+    std::vector<std::size_t> buffer;
+#pragma omp for schedule(static)
+    for (long t = 0; t < n; ++t) {
+      gather(first_target + static_cast<std::size_t>(t), buffer);
+      list.offsets[static_cast<std::size_t>(t) + 1] = buffer.size();
+    }
+  }
+  for (std::size_t t = 0; t < target_count; ++t) list.offsets[t + 1] += list.offsets[t];
+  list.indices.resize(list.offsets[target_count]);
+#pragma omp parallel
+  {
+    std::vector<std::size_t> buffer;
+#pragma omp for schedule(static)
+    for (long t = 0; t < n; ++t) {
+      gather(first_target + static_cast<std::size_t>(t), buffer);
+      std::copy(buffer.begin(), buffer.end(),
+                list.indices.begin() + static_cast<long>(list.offsets[static_cast<std::size_t>(t)]));
+    }
+  }
+  return list;
+}
+
+}  // namespace runout::sph

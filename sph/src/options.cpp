@@ -1,0 +1,81 @@
+// The [sph] table of a case file (see options.hpp).
+
+#include "runout/sph/options.hpp"
+
+#include <cmath>
+
+namespace runout::sph {
+
+std::string to_string(PredictorKind kind) {
+  return kind == PredictorKind::semi_implicit ? "semi_implicit" : "explicit";
+}
+std::string to_string(StressGradientKind kind) {
+  return kind == StressGradientKind::symmetric ? "symmetric" : "khayyer";
+}
+
+std::string to_string(PpeSourceKind kind) {
+  switch (kind) {
+    case PpeSourceKind::automatic: return "auto";
+    case PpeSourceKind::density_invariant: return "density_invariant";
+    case PpeSourceKind::mixed: return "mixed";
+    case PpeSourceKind::compression_only: return "compression_only";
+  }
+  return "unknown";
+}
+std::string to_string(WallNeumannKind kind) {
+  return kind == WallNeumannKind::hydrostatic ? "hydrostatic" : "zero";
+}
+
+SphOptions read_options(common::CaseDocument& document) {
+  using common::Range;
+  common::Section s = document.section("sph");
+  SphOptions o;
+  o.spacing = s.required_number("spacing_m", Range::positive(), "m");
+  o.h_over_dx = s.number("h_over_dx", o.h_over_dx, Range::closed(1.0, 2.0), "-");
+  o.ppe_rtol = s.number("ppe_rtol", o.ppe_rtol, Range{0.0, 1e-2, false, true}, "-");
+  o.ppe_max_iterations = s.integer("ppe_max_iterations", o.ppe_max_iterations, 1, 100000000);
+  const std::string source = s.choice("ppe_source", to_string(o.ppe_source),
+                                      {"auto", "density_invariant", "mixed", "compression_only"});
+  o.ppe_source = source == "mixed"               ? PpeSourceKind::mixed
+                 : source == "compression_only"  ? PpeSourceKind::compression_only
+                 : source == "density_invariant" ? PpeSourceKind::density_invariant
+                                                 : PpeSourceKind::automatic;
+  o.ppe_mixed_relaxation =
+      s.number("ppe_mixed_relaxation", o.ppe_mixed_relaxation, Range{0.0, 1.0, false, true}, "-");
+  const std::string neumann = s.choice("wall_neumann", "hydrostatic", {"hydrostatic", "zero"});
+  o.wall_neumann = neumann == "zero" ? WallNeumannKind::zero : WallNeumannKind::hydrostatic;
+  o.viscous_rtol = s.number("viscous_rtol", o.viscous_rtol, Range{0.0, 1e-2, false, true}, "-");
+  o.cfl = s.number("cfl", o.cfl, Range{0.0, 0.5, false, true}, "-");
+  o.force_factor = s.number("force_factor", o.force_factor, Range{0.0, 1.0, false, true}, "-");
+  o.viscous_factor = s.number("viscous_factor", o.viscous_factor, Range{0.0, 0.5, false, true}, "-");
+  o.max_time_step = s.number("max_time_step_s", o.max_time_step, Range::non_negative(), "s");
+  const std::string predictor = s.choice("predictor", "semi_implicit", {"semi_implicit", "explicit"});
+  o.predictor = predictor == "explicit" ? PredictorKind::explicit_stress : PredictorKind::semi_implicit;
+  const std::string gradient = s.choice("stress_gradient", "symmetric", {"symmetric", "khayyer"});
+  o.stress_gradient =
+      gradient == "khayyer" ? StressGradientKind::khayyer : StressGradientKind::symmetric;
+  o.free_surface_threshold =
+      s.number("free_surface_threshold", o.free_surface_threshold, Range::open(0.0, 2.0), "-");
+  o.free_surface_max_compression = s.number(
+      "free_surface_max_compression", o.free_surface_max_compression, Range::non_negative(), "-");
+  o.free_surface_cone_deg =
+      s.number("free_surface_cone_deg", o.free_surface_cone_deg, Range::open(0.0, 90.0), "deg");
+  o.surface_pressure_layers =
+      s.number("surface_pressure_layers", o.surface_pressure_layers, Range::closed(0.0, 2.0), "-");
+  o.shifting = s.boolean("shifting", o.shifting);
+  o.wall_layers = static_cast<int>(s.integer("wall_layers", o.wall_layers, 1, 20));
+  if (o.wall_layers < 2.0 * o.h_over_dx)
+    s.fail("wall_layers", "at least 2 h/dx = " + std::to_string(2.0 * o.h_over_dx) +
+                              " layers (the kernel support, design/numerics.md §1.8)",
+           std::to_string(o.wall_layers));
+  o.channel_length = s.number("channel_length_m", o.channel_length, Range::non_negative(), "m");
+  o.regularising_length2 =
+      s.number("ppe_epsilon2_over_h2", o.regularising_length2, Range::open(0.0, 1.0), "-");
+  o.viscosity_ratio_cap =
+      s.number("viscosity_ratio_cap", o.viscosity_ratio_cap, Range::positive(), "-");
+  o.max_steps = s.integer("max_steps", o.max_steps, 1, 1000000000L);
+  o.profile_bin = s.number("profile_bin_m", o.profile_bin, Range::non_negative(), "m");
+  return o;
+}
+
+}  // namespace runout::sph

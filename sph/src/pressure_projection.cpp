@@ -1,0 +1,242 @@
+// Pressure projection (see pressure_projection.hpp).
+
+#include "runout/sph/pressure_projection.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace runout::sph {
+
+MirrorSet make_mirrors(const std::vector<Vec2>& fluid, const WallPlanes& planes, double radius) {
+  MirrorSet mirrors;
+  for (std::size_t a = 0; a < fluid.size(); ++a) {
+    const Vec2 p = fluid[a];
+    const bool near_bed = planes.has_bed && p.y < radius && p.x >= planes.bed_x_min - radius &&
+                          p.x <= planes.bed_x_max + radius;
+    const bool near_left = planes.has_left && p.x - planes.left_x < radius && p.y > -radius;
+    const bool near_right = planes.has_right && planes.right_x - p.x < radius && p.y > -radius;
+    const double bed_y = -p.y;
+    const double left_x = 2.0 * planes.left_x - p.x;
+    const double right_x = 2.0 * planes.right_x - p.x;
+    auto add = [&](Vec2 q) { mirrors.position.push_back(q); mirrors.parent.push_back(a); };
+    if (near_bed) add({p.x, bed_y});
+    if (near_left) add({left_x, p.y});
+    if (near_right) add({right_x, p.y});
+    if (near_bed && near_left) add({left_x, bed_y});
+    if (near_bed && near_right) add({right_x, bed_y});
+  }
+  return mirrors;
+}
+
+PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressure) {
+  using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  const auto& points = *in.points;
+  const auto& list = *in.neighbours;
+  const auto& rho = *in.density;
+  const auto& surface = *in.free_surface;
+  const CubicSplineKernel& kernel = *in.kernel;
+  const std::size_t n = in.fluid_count;
+
+  std::vector<long> unknown(n, -1);
+  long unknowns = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    if (!surface[a]) unknown[a] = unknowns++;
+  PpeReport report;
+  report.unknowns = static_cast<std::size_t>(unknowns);
+  for (std::size_t a = 0; a < n; ++a)
+    if (surface[a]) pressure[a] = 0.0;
+  if (unknowns == 0) return report;
+
+  const auto start = std::chrono::steady_clock::now();
+  // Rows of -A (gather per particle): diagonal -sum_b c_ab > 0, off-diagonal +c_ab < 0 into the
+  // column of b (or of the parent of a mirror); free-surface columns drop out (p = 0).
+  std::vector<std::vector<Eigen::Triplet<double>>> rows(n);
+  std::vector<char> anchored(n, 0);
+  Eigen::VectorXd rhs(unknowns), guess(unknowns);
+  const double dt2 = in.dt * in.dt;
+  const long nl = static_cast<long>(n);
+#pragma omp parallel for schedule(static)
+  for (long ia = 0; ia < nl; ++ia) {
+    const std::size_t a = static_cast<std::size_t>(ia);
+    const long row_index = unknown[a];
+    if (row_index < 0) continue;
+    auto& row = rows[a];
+    double diagonal = 0.0, mirror_source = 0.0;
+    for (std::size_t k = list.begin(a); k < list.end(a); ++k) {
+      const std::size_t j = list.indices[k];
+      if (j >= n && j < in.real_count) continue;  // wall dummies are not in the PPE
+      const std::size_t b = j < n ? j : (*in.mirror_parent)[j - in.real_count];
+      if (b == a) continue;  // own mirror: c (p_a - p_a) = 0
+      const Vec2 x_ab = points[a] - points[j];
+      const double r = norm(x_ab);
+      if (r <= 0.0) continue;
+      const double f = r * kernel.derivative(r);  // F_ab
+      const double sum_rho = rho[a] + rho[b];
+      const double c = 8.0 * in.mass * f / (sum_rho * sum_rho * (r * r + in.epsilon2));
+      diagonal -= c;
+      if (unknown[b] >= 0) row.emplace_back(static_cast<int>(row_index), static_cast<int>(unknown[b]), c);
+      else if (c != 0.0) anchored[a] = 1;  // coupled to a p = 0 particle
+      // Mirror pressure p_b + rho_0 g.(x_j - x_b): the known part goes to the right-hand side.
+      if (j >= in.real_count && in.hydrostatic_mirrors)
+        mirror_source += c * in.reference_density * dot(in.gravity, points[j] - points[b]);
+    }
+    if (!(diagonal > 0.0)) {
+      // No fluid partner (a particle alone among dummies): the row cannot carry a pressure; p = 0.
+      row.clear();
+      row.emplace_back(static_cast<int>(row_index), static_cast<int>(row_index), 1.0);
+      rhs[row_index] = 0.0;
+      guess[row_index] = 0.0;
+      continue;
+    }
+    row.emplace_back(static_cast<int>(row_index), static_cast<int>(row_index), diagonal);
+    // -A p = -(rho_0 - rho*)/(rho_0 dt^2)
+    // Target density: rho_0 (density-invariant, alpha = 1), or the mixed target
+    // rho^n + alpha (rho_0 - rho^n) (see the header).
+    const double target =
+        in.previous_density
+            ? (*in.previous_density)[a] + in.relaxation * (in.reference_density - (*in.previous_density)[a])
+            : in.reference_density;
+    // Compression only: a kernel-sum deficit (near the free surface, a dilating granular layer)
+    // does not pull particles together.
+    const double excess = in.compression_only ? std::min(0.0, target - rho[a]) : target - rho[a];
+    rhs[row_index] = -excess / (in.reference_density * dt2) - mirror_source;
+    guess[row_index] = pressure[a];
+  }
+  // A cluster of unknowns with no path to a p = 0 particle (e.g. a few particles squeezed against
+  // a wall, all flagged interior) makes the Neumann problem singular: such clusters get p = 0.
+  {
+    std::vector<std::size_t> particle_of(static_cast<std::size_t>(unknowns));
+    for (std::size_t a = 0; a < n; ++a)
+      if (unknown[a] >= 0) particle_of[static_cast<std::size_t>(unknown[a])] = a;
+    std::vector<char> reached(n, 0);
+    std::vector<std::size_t> stack;
+    for (std::size_t a = 0; a < n; ++a)
+      if (unknown[a] >= 0 && anchored[a]) { reached[a] = 1; stack.push_back(a); }
+    while (!stack.empty()) {
+      const std::size_t a = stack.back();
+      stack.pop_back();
+      for (const auto& t : rows[a]) {
+        const std::size_t b = particle_of[static_cast<std::size_t>(t.col())];
+        if (!reached[b]) { reached[b] = 1; stack.push_back(b); }
+      }
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+      if (unknown[a] < 0 || reached[a]) continue;
+      const long r = unknown[a];
+      rows[a].clear();
+      rows[a].emplace_back(static_cast<int>(r), static_cast<int>(r), 1.0);
+      rhs[r] = 0.0;
+      guess[r] = 0.0;
+      ++report.floating;
+    }
+    // Rows of reached particles may still point at a floating particle's column: drop those
+    // couplings (that particle's p is 0, a Dirichlet value).
+    for (std::size_t a = 0; a < n; ++a) {
+      if (unknown[a] < 0 || !reached[a]) continue;
+      auto& row = rows[a];
+      row.erase(std::remove_if(row.begin(), row.end(),
+                               [&](const Eigen::Triplet<double>& t) {
+                                 return t.col() != t.row() &&
+                                        !reached[particle_of[static_cast<std::size_t>(t.col())]];
+                               }),
+                row.end());
+    }
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::size_t total = 0;
+  for (const auto& row : rows) total += row.size();
+  triplets.reserve(total);
+  for (const auto& row : rows) triplets.insert(triplets.end(), row.begin(), row.end());
+  SpMat matrix(unknowns, unknowns);
+  matrix.setFromTriplets(triplets.begin(), triplets.end());
+
+  for (long i = 0; i < unknowns; ++i)
+    if (!std::isfinite(rhs[i]) || !std::isfinite(guess[i])) {
+      report.success = false;
+      report.error = std::numeric_limits<double>::quiet_NaN();
+      report.non_finite_row = static_cast<long>(i);
+      return report;
+    }
+  const auto assembled = std::chrono::steady_clock::now();
+  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
+                           Eigen::DiagonalPreconditioner<double>> cg;
+  cg.setTolerance(in.rtol);
+  cg.setMaxIterations(in.max_iterations);
+  cg.compute(matrix);
+  const Eigen::VectorXd solution = cg.solveWithGuess(rhs, guess);
+  if (cg.info() != Eigen::Success && std::getenv("SPH_DEBUG_PPE")) {
+    double min_diag = 1e300; long bad = 0;
+    for (long r = 0; r < unknowns; ++r) min_diag = std::min(min_diag, matrix.coeff(r, r));
+    for (long k = 0; k < matrix.nonZeros(); ++k) if (!std::isfinite(matrix.valuePtr()[k])) ++bad;
+    SpMat t = matrix.transpose();
+    std::fprintf(stderr, "PPE debug: min diag %g, non-finite %ld, asym %g, rhs norm %g, guess norm %g\n",
+                 min_diag, bad, (matrix - t).norm() / matrix.norm(), rhs.norm(), guess.norm());
+  }
+  report.iterations = cg.iterations();
+  report.error = cg.error();
+  report.success = cg.info() == Eigen::Success;
+  const auto solved = std::chrono::steady_clock::now();
+  report.assembly_seconds = std::chrono::duration<double>(assembled - start).count();
+  report.solve_seconds = std::chrono::duration<double>(solved - assembled).count();
+  for (std::size_t a = 0; a < n; ++a)
+    if (unknown[a] >= 0) pressure[a] = solution[unknown[a]];
+  return report;
+}
+
+std::vector<double> wall_pressure(const std::vector<Vec2>& points,
+                                  const NeighbourList& wall_neighbours, std::size_t fluid_count,
+                                  std::size_t wall_count, const std::vector<double>& pressure,
+                                  const std::vector<double>& density, Vec2 gravity,
+                                  const CubicSplineKernel& kernel) {
+  std::vector<double> result(wall_count, 0.0);
+  const long nw = static_cast<long>(wall_count);
+#pragma omp parallel for schedule(static)
+  for (long iw = 0; iw < nw; ++iw) {
+    const std::size_t w = fluid_count + static_cast<std::size_t>(iw);
+    double weight = 0.0, sum = 0.0;
+    for (std::size_t k = wall_neighbours.begin(w); k < wall_neighbours.end(w); ++k) {
+      const std::size_t f = wall_neighbours.indices[k];
+      if (f >= fluid_count) continue;
+      const Vec2 x_wf = points[w] - points[f];
+      const double wk = kernel.value(norm(x_wf));
+      weight += wk;
+      sum += (pressure[f] + dot(gravity, x_wf) * density[f]) * wk;
+    }
+    // Clipped at 0: a negative wall pressure (dummies above the fluid level) would pull the
+    // surface particles into the wall.
+    if (weight > 0.0) result[static_cast<std::size_t>(iw)] = std::max(0.0, sum / weight);
+  }
+  return result;
+}
+
+std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
+                                        const NeighbourList& neighbours, std::size_t fluid_count,
+                                        std::size_t real_count, double mass,
+                                        const std::vector<double>& density,
+                                        const std::vector<double>& pressure,
+                                        const CubicSplineKernel& kernel) {
+  std::vector<Vec2> acceleration(fluid_count);
+  const long n = static_cast<long>(fluid_count);
+#pragma omp parallel for schedule(static)
+  for (long ia = 0; ia < n; ++ia) {
+    const std::size_t a = static_cast<std::size_t>(ia);
+    const double pa = pressure[a] / (density[a] * density[a]);
+    Vec2 sum{};
+    for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
+      const std::size_t b = neighbours.indices[k];
+      if (b >= real_count) continue;
+      const double pb = pressure[b] / (density[b] * density[b]);
+      sum += (pb + pa) * kernel.gradient(points[a] - points[b]);
+    }
+    acceleration[a] = (-mass) * sum;
+  }
+  return acceleration;
+}
+
+}  // namespace runout::sph

@@ -1,0 +1,93 @@
+// Initial particle arrangement (see scene.hpp).
+
+#include "runout/sph/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace runout::sph {
+
+void add_lattice_block(std::vector<Vec2>& points, double x0, double x1, double y0, double y1,
+                       double spacing) {
+  // Lattice indices i with x0 <= (i + 1/2) dx < x1, robust to round-off at the block edges.
+  const long i0 = static_cast<long>(std::ceil(x0 / spacing - 0.5 - 1e-9));
+  const long i1 = static_cast<long>(std::ceil(x1 / spacing - 0.5 - 1e-9));
+  const long j0 = static_cast<long>(std::ceil(y0 / spacing - 0.5 - 1e-9));
+  const long j1 = static_cast<long>(std::ceil(y1 / spacing - 0.5 - 1e-9));
+  for (long j = j0; j < j1; ++j)
+    for (long i = i0; i < i1; ++i)
+      points.push_back({(static_cast<double>(i) + 0.5) * spacing,
+                        (static_cast<double>(j) + 0.5) * spacing});
+}
+
+void add_walls(Scene& scene, int layers, double wall_top) {
+  const double dx = scene.spacing;
+  const double thickness = layers * dx;
+  const WallPlanes& p = scene.planes;
+  if (p.has_bed) {
+    const double x0 = p.has_left ? p.left_x - thickness : p.bed_x_min;
+    const double x1 = p.has_right ? p.right_x + thickness : p.bed_x_max;
+    add_lattice_block(scene.wall, x0, x1, -thickness, 0.0, dx);
+  }
+  if (p.has_left) add_lattice_block(scene.wall, p.left_x - thickness, p.left_x, 0.0, wall_top, dx);
+  if (p.has_right)
+    add_lattice_block(scene.wall, p.right_x, p.right_x + thickness, 0.0, wall_top, dx);
+}
+
+double channel_length_for(const common::CaseSpec& spec, const SphOptions& options) {
+  if (options.channel_length > 0.0) return options.channel_length;
+  // Default: the gate plus three times the Lube et al. 2005 runout estimate
+  // delta_d = d_i max(1.2 a, 1.9 a^(2/3)) (validation.md §2.1), stretched on slopes by
+  // 1/max(0.2, 1 - tan(theta)/mu_s) (a sliding-block argument), and at least the distance
+  // 2 sqrt(g h_i) t_end of an inviscid front (Ritter) for Newtonian fluids, plus 4h.
+  const double a = spec.column.height / spec.column.width;
+  const double lube = spec.column.width * std::max(1.2 * a, 1.9 * std::cbrt(a * a));
+  const double mu_s = spec.material.mu_i.mu_s;
+  const double stretch =
+      mu_s > 0.0 ? 1.0 / std::max(0.2, 1.0 - std::tan(spec.slope_rad()) / mu_s) : 5.0;
+  double length = spec.gate_position_along_bed() + 3.0 * lube * stretch;
+  if (!(mu_s > 0.0)) {
+    length = std::max(length, spec.gate_position_along_bed() +
+                                  2.0 * std::sqrt(spec.gravity * spec.column.height) *
+                                      spec.run.end_time * 1.1);
+  }
+  return length + 4.0 * options.h_over_dx * options.spacing;
+}
+
+Scene build_collapse_scene(const common::CaseSpec& spec, const SphOptions& options) {
+  Scene scene;
+  const double theta = spec.slope_rad();
+  const double dx = options.spacing;
+  scene.spacing = dx;
+  scene.slope_rad = theta;
+  scene.gravity = {spec.gravity * std::sin(theta), -spec.gravity * std::cos(theta)};
+  scene.bulk_density = spec.material.bulk_density;
+
+  const double gate = spec.gate_position_along_bed();
+  const double length = channel_length_for(spec, options);
+  // Column: lattice points with (i+1/2)dx < gate and (j+1/2)dx < thickness(x).
+  std::vector<Vec2> block;
+  double top = 0.0;
+  for (long i = 0; (static_cast<double>(i) + 0.5) * dx < gate; ++i) {
+    const double x = (static_cast<double>(i) + 0.5) * dx;
+    const double thickness = spec.initial_thickness(x);
+    top = std::max(top, thickness);
+    for (long j = 0; (static_cast<double>(j) + 0.5) * dx < thickness; ++j)
+      scene.fluid.push_back({x, (static_cast<double>(j) + 0.5) * dx});
+  }
+  scene.height_scale = top;
+  scene.planes.has_bed = true;
+  scene.planes.has_left = true;
+  scene.planes.left_x = 0.0;
+  scene.planes.bed_x_max = length;
+  add_walls(scene, options.wall_layers, 1.5 * top + 4.0 * options.h_over_dx * dx);
+  scene.channel_end = length - 2.0 * options.h_over_dx * dx;  // keep a full kernel of bed
+  const double h = options.h_over_dx * dx;
+  scene.x_min = -options.wall_layers * dx - 2.0 * h;
+  scene.x_max = length + 10.0 * h;
+  scene.y_min = -options.wall_layers * dx;
+  scene.y_max = 20.0 * top + 1.0;
+  return scene;
+}
+
+}  // namespace runout::sph

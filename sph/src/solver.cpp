@@ -1,0 +1,206 @@
+// Entry point of the ISPH model for the driver (see solver.hpp): a column collapse of a case.
+
+#include "runout/sph/solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "runout/common/progress.hpp"
+#include "runout/common/run_output.hpp"
+#include "runout/common/runout_metrics.hpp"
+#include "runout/sph/diagnostics.hpp"
+#include "runout/sph/isph_solver.hpp"
+#include "runout/sph/scene.hpp"
+
+namespace runout::sph {
+
+namespace {
+
+common::Snapshot make_snapshot(const IsphSolver& solver) {
+  common::Snapshot snapshot;
+  snapshot.time = solver.time();
+  snapshot.step = solver.steps();
+  const auto& x = solver.positions();
+  const auto& v = solver.velocities();
+  snapshot.position.reserve(2 * x.size());
+  std::vector<double> velocity;
+  velocity.reserve(2 * x.size());
+  std::vector<double> surface(x.size()), viscosity(solver.viscosity());
+  for (std::size_t a = 0; a < x.size(); ++a) {
+    snapshot.position.push_back(x[a].x);
+    snapshot.position.push_back(x[a].y);
+    velocity.push_back(v[a].x);
+    velocity.push_back(v[a].y);
+    surface[a] = solver.free_surface()[a] ? 1.0 : 0.0;
+  }
+  snapshot.vectors.emplace_back("velocity", std::move(velocity));
+  snapshot.scalars.emplace_back("pressure", solver.pressure());
+  snapshot.scalars.emplace_back("free_surface", std::move(surface));
+  snapshot.scalars.emplace_back("density", solver.density());
+  snapshot.scalars.emplace_back("effective_viscosity", std::move(viscosity));
+  return snapshot;
+}
+
+}  // namespace
+
+std::string enabled_features(const common::CaseSpec& spec, const SphOptions& options,
+                             common::rheology::RheologyKind rheology) {
+  std::ostringstream out;
+  out << "sph: planar ISPH (Liang & He 2014), slope-aligned coordinates, slope "
+      << spec.slope_deg << " deg\n"
+      << "sph: rheology " << common::rheology::to_string(rheology) << ", regularisation "
+      << common::rheology::to_string(spec.material.regularisation.kind) << "\n"
+      << "sph: cubic spline kernel, h/dx = " << options.h_over_dx << ", dx = " << options.spacing
+      << " m\n"
+      << "sph: predictor " << to_string(options.predictor) << ", stress gradient "
+      << to_string(options.stress_gradient) << "\n"
+      << "sph: PPE density-invariant (eq. 18), CG + Jacobi, rtol " << options.ppe_rtol
+      << ", mirrored walls, Adami wall pressure in eq. (15)\n"
+      << "sph: free surface two-step (eqs. 24-27 corrected), c_1 = "
+      << options.free_surface_threshold << ", cone " << options.free_surface_cone_deg << " deg\n"
+      << "sph: walls " << options.wall_layers << " dummy layers, no slip; back wall normal to the bed"
+      << " (deviation on slopes)\n"
+      << "sph: channel length " << channel_length_for(spec, options) << " m\n";
+  return out.str();
+}
+
+common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& options,
+                           common::rheology::RheologyKind rheology,
+                           const common::RunControl& control) {
+  if (spec.geometry != common::Geometry::planar)
+    throw common::SimulationError("sph: only planar geometry is implemented (axisymmetric: not yet)");
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  // 1. Scene and solver.
+  IsphSolver solver(build_collapse_scene(spec, options), spec.material, rheology, options);
+  solver.set_hydrostatic_pressure();
+  const Scene& scene = solver.scene();
+  const double mass = solver.particle_mass();
+  const double bin = options.profile_bin > 0.0 ? options.profile_bin : options.spacing;
+  const double length = channel_length_for(spec, options);
+  double front_threshold = spec.diagnostics.front_thickness;
+  if (!(front_threshold > 0.0)) front_threshold = spec.material.mu_i.grain_diameter;
+
+  common::RunRecord record;
+  auto add_row = [&]() {
+    const Energies e = energies(solver.positions(), solver.velocities(), mass, spec.gravity,
+                                scene.slope_rad);
+    common::TimeSeriesRow row;
+    row.time = solver.time();
+    row.front_position = common::front_position(
+        thickness_profile(solver.positions(), scene.spacing, bin, length), front_threshold);
+    row.kinetic_energy = e.kinetic;
+    row.potential_energy = e.potential;
+    row.mechanical_energy = e.kinetic + e.potential;
+    row.mass = e.mass;
+    record.time_series.push_back(row);
+    return e;
+  };
+  add_row();
+  // Stop threshold: a fraction of the column's own energy scale (runout_metrics.hpp).
+  common::StopDetector stop = common::StopDetector::for_case(spec);
+
+  std::vector<double> outputs = spec.run.output_times;
+  std::sort(outputs.begin(), outputs.end());
+  std::size_t next_output = 0;
+  while (next_output < outputs.size() && outputs[next_output] <= 0.0) {
+    if (control.output && spec.run.write_fields) control.output->write_snapshot(make_snapshot(solver));
+    ++next_output;
+  }
+  common::Progress progress("sph " + common::rheology::to_string(rheology), spec.run.end_time,
+                            control.quiet);
+
+  // 2. Time loop.
+  const double end = spec.run.end_time;
+  double last_row = 0.0;
+  long ppe_steps = 0;
+  double max_ppe_error = 0.0;
+  while (solver.time() < end * (1.0 - 1e-12)) {
+    if (solver.steps() >= options.max_steps)
+      throw common::SimulationError("sph: max_steps = " + std::to_string(options.max_steps) +
+                                    " reached at t = " + std::to_string(solver.time()) + " s");
+    double dt = solver.stable_time_step();
+    double target = end;
+    if (next_output < outputs.size()) target = std::min(target, outputs[next_output]);
+    if (solver.time() + dt > target) dt = target - solver.time();
+    else if (solver.time() + 1.5 * dt > target) dt = 0.5 * (target - solver.time());
+    const StepStatistics stats = solver.step(dt);
+    ++ppe_steps;
+    max_ppe_error = std::max(max_ppe_error, stats.ppe_error);
+    const double t = solver.time();
+    const bool output_now = next_output < outputs.size() && t >= outputs[next_output] * (1.0 - 1e-12);
+    if (spec.run.write_time_series || true) {
+      if (spec.run.time_series_interval <= 0.0 || t - last_row >= spec.run.time_series_interval ||
+          output_now) {
+        const Energies e = add_row();
+        stop.update(t, e.kinetic);
+        last_row = t;
+      }
+    }
+    if (output_now) {
+      if (control.output && spec.run.write_fields) control.output->write_snapshot(make_snapshot(solver));
+      ++next_output;
+    }
+    progress.update(t, solver.steps(), dt);
+    if (solver.front_left_channel()) {
+      if (!control.quiet)
+        std::cerr << "sph: the front reached the end of the channel (" << length
+                  << " m along the bed) at t = " << t
+                  << " s; the run ends here (set sph.channel_length_m to go on)\n";
+      break;
+    }
+  }
+  if (record.time_series.back().time < solver.time()) add_row();
+  progress.finish(solver.time(), solver.steps());
+
+  // 3. Final profile and summary.
+  record.final_profile = thickness_profile(solver.positions(), scene.spacing, bin, length);
+  common::RunSummary& summary = record.summary;
+  summary.case_name = spec.name;
+  summary.model = "sph";
+  summary.rheology = common::rheology::to_string(rheology);
+  common::fill_deposit_metrics(spec, record.final_profile, summary);
+  summary.stopped = stop.stopped();
+  summary.stop_time = stop.stop_time();
+  summary.resolution = static_cast<long>(solver.positions().size());
+  summary.resolution_unit = "particles";
+  summary.steps = solver.steps();
+  summary.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.mass_error = std::abs(record.time_series.back().mass / record.time_series.front().mass - 1.0);
+  summary.end_time = solver.time();
+  const SolverTimers& timers = solver.timers();
+  auto& c = summary.counters;
+  c["ppe_iterations_total"] = static_cast<double>(solver.ppe_iterations_total());
+  c["ppe_iterations_mean"] =
+      ppe_steps ? static_cast<double>(solver.ppe_iterations_total()) / static_cast<double>(ppe_steps) : 0.0;
+  c["ppe_max_relative_residual"] = max_ppe_error;
+  c["viscous_iterations_total"] = static_cast<double>(solver.viscous_iterations_total());
+  c["inertial_number_evaluations"] = static_cast<double>(solver.inertial_number_evaluations());
+  c["neighbour_seconds"] = timers.neighbours;
+  c["predictor_seconds"] = timers.predictor;
+  c["ppe_assembly_seconds"] = timers.ppe_assembly;
+  c["ppe_solve_seconds"] = timers.ppe_solve;
+  c["corrector_seconds"] = timers.corrector;
+  c["viscous_seconds"] = timers.viscous;
+  c["particle_front_m"] = particle_front(solver.positions(), solver.kernel().smoothing_length());
+  c["max_density_error"] = solver.max_density_error();
+  c["wall_contacts"] = static_cast<double>(solver.wall_contacts());
+  c["reference_density"] = solver.reference_density();
+  c["front_left_channel"] = solver.front_left_channel() ? 1.0 : 0.0;
+  c["channel_length_m"] = length;
+  c["particle_steps_per_second"] =
+      summary.wall_time > 0.0 ? static_cast<double>(summary.resolution) *
+                                    static_cast<double>(summary.steps) / summary.wall_time
+                              : 0.0;
+  c["initial_volume_particles_m2"] =
+      static_cast<double>(summary.resolution) * scene.spacing * scene.spacing;
+  c["initial_volume_case_m2"] = spec.initial_volume();
+  if (control.output) control.output->write_record(record);
+  return record;
+}
+
+}  // namespace runout::sph

@@ -1,0 +1,27 @@
+# One GoogleTest executable per module and label; ctest labels: unit, verification,
+# regression, smoke. Tests run single-threaded (OMP_NUM_THREADS=1) unless labelled otherwise.
+function(runout_test_suite name directory label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${directory}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RUNOUT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RUNOUT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS ${label} ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+runout_test_suite(unit_common unit/common unit runout::common hdf5::hdf5 hdf5::hdf5_cpp tomlplusplus::tomlplusplus)
+runout_test_suite(unit_sh unit/sh unit runout::sh SUNDIALS::arkode SUNDIALS::nvecserial)
+runout_test_suite(unit_sph unit/sph unit runout::sph)
+runout_test_suite(verification_sh verification/sh verification runout::sh SUNDIALS::arkode SUNDIALS::nvecserial)
+runout_test_suite(verification_sph verification/sph verification runout::sph)
+runout_test_suite(regression_all regression regression runout::sh runout::sph)
+runout_test_suite(smoke_all smoke smoke runout::common)
+if(TARGET smoke_all)
+  add_dependencies(smoke_all runout)
+endif()

@@ -1,0 +1,112 @@
+// Smoke tests of the runout executable: every case file validates, quick runs of both models
+// write what the case asks for (and only that), and bad input exits 2 without touching results.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string runout = std::string(RUNOUT_BINARY_DIR) + "/runout";
+const fs::path source = RUNOUT_SOURCE_DIR;
+
+struct Result {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& arguments) {
+  const std::string command = runout + " " + arguments + " 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, output};
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path fresh_directory(const std::string& name) {
+  const fs::path directory = fs::temp_directory_path() / ("runout_smoke_" + name);
+  fs::remove_all(directory);
+  fs::create_directories(directory);
+  return directory;
+}
+
+const std::string tutorial = (source / "cases/tutorials/t01_dam_break_ritter/t01_dam_break_ritter.toml").string();
+
+TEST(Smoke, EveryCaseFileValidates) {
+  int checked = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(source / "cases")) {
+    if (entry.path().extension() != ".toml") continue;
+    const Result result = run("check " + entry.path().string());
+    EXPECT_EQ(result.status, 0) << entry.path() << "\n" << result.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 17);  // Groups A (4), C (6), D (6) and the tutorials
+}
+
+TEST(Smoke, BadInputExitsTwoNamingFileLineAndKey) {
+  const fs::path directory = fresh_directory("bad_input");
+  std::string text = read_file(tutorial);
+  text.replace(text.find("[run]"), 5, "[run]\nend_time = 1.0");
+  const fs::path bad = directory / "bad.toml";
+  std::ofstream(bad) << text;
+  const Result result = run("check " + bad.string());
+  EXPECT_EQ(result.status, 2) << result.output;
+  EXPECT_NE(result.output.find(bad.string() + ":"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("run.end_time"), std::string::npos) << result.output;
+
+  const Result zero_cells = run("check " + tutorial + " --set savage_hutter.cells=0");
+  EXPECT_EQ(zero_cells.status, 2) << zero_cells.output;
+  EXPECT_NE(zero_cells.output.find("savage_hutter.cells"), std::string::npos) << zero_cells.output;
+}
+
+TEST(Smoke, QuickSavageHutterRunWritesResultsAndKeepsThemOnBadInput) {
+  const fs::path out = fresh_directory("sh_run");
+  const Result result = run("run " + tutorial + " --model sh --rheology coulomb --quiet --out " + out.string());
+  ASSERT_EQ(result.status, 0) << result.output;
+  EXPECT_NE(result.output.find("Runout table"), std::string::npos) << result.output;
+  const fs::path run_directory = out / "sh-coulomb";
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(run_directory / "time_series.csv"));
+  EXPECT_TRUE(fs::exists(run_directory / "run.h5"));
+  EXPECT_TRUE(fs::exists(run_directory / "run.xmf"));
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_NE(summary.find("\"model\": \"savage_hutter\""), std::string::npos) << summary;
+
+  // A later run with bad input must not lose or overwrite what is there.
+  const Result bad = run("run " + tutorial + " --model sh --quiet --out " + out.string() + " --set column.width_m=-1");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_EQ(read_file(out / "summary.json"), summary);
+  EXPECT_TRUE(fs::exists(run_directory / "run.xmf"));
+}
+
+TEST(Smoke, SceneWritesOnlyWhatItAsksFor) {
+  const fs::path out = fresh_directory("no_fields");
+  const Result result = run("run " + tutorial + " --model sh --rheology coulomb --quiet --out " + out.string() +
+                            " --set run.write_fields=false");
+  ASSERT_EQ(result.status, 0) << result.output;
+  int snapshots = 0;
+  for (const auto& entry : fs::directory_iterator(out / "sh-coulomb")) {
+    if (entry.path().filename().string().rfind("snapshot_", 0) == 0) ++snapshots;
+  }
+  EXPECT_EQ(snapshots, 0);
+  EXPECT_FALSE(fs::exists(out / "sh-coulomb" / "run.xmf"));
+  EXPECT_TRUE(fs::exists(out / "sh-coulomb" / "time_series.csv"));
+}
+
+}  // namespace

@@ -1,0 +1,154 @@
+// The strict case reader: every bad input names file, line, key, what was expected and found.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "runout/common/case_document.hpp"
+#include "runout/common/case_spec.hpp"
+
+namespace {
+
+using runout::common::CaseDocument;
+using runout::common::CaseError;
+using runout::common::read_case_spec;
+
+const std::string valid_case = R"(
+[case]
+name = "unit"
+slope_deg = 10.0
+
+[column]
+width_m = 0.083
+height_m = 0.05
+
+[material]
+bulk_density = 1590.0
+grain_density = 2650.0
+grain_diameter_m = 1.0e-3
+mu_s = 0.6009
+mu_inf = 0.8391
+I0 = 0.279
+bed_friction_deg = 31.0
+
+[run]
+end_time_s = 1.0
+)";
+
+// Reads the case with one line replaced (or appended) and returns the error message, or "" if none.
+std::string error_of(const std::string& text) {
+  try {
+    CaseDocument document = CaseDocument::from_string(text, "case.toml");
+    read_case_spec(document);
+    document.reject_unknown_keys();
+  } catch (const CaseError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string text = valid_case;
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(CaseDocument, ValidCaseReadsWithDefaultsFilledIn) {
+  CaseDocument document = CaseDocument::from_string(valid_case, "case.toml");
+  const auto spec = read_case_spec(document);
+  document.reject_unknown_keys();
+  EXPECT_EQ(spec.name, "unit");
+  EXPECT_DOUBLE_EQ(spec.column.width, 0.083);
+  EXPECT_DOUBLE_EQ(spec.material.mu_i.mu_2, 0.8391);
+  // phi = bulk / grain density.
+  EXPECT_DOUBLE_EQ(spec.material.mu_i.solid_fraction, 1590.0 / 2650.0);
+  // Defaults are documented and appear in the effective case.
+  EXPECT_DOUBLE_EQ(spec.diagnostics.front_thickness, 1.0e-3);  // default: one grain diameter
+  const std::string effective = document.effective_text();
+  EXPECT_NE(effective.find("front_thickness_m"), std::string::npos);
+  EXPECT_NE(effective.find("gravity_m_s2"), std::string::npos);
+  // The effective case round-trips through the reader.
+  CaseDocument again = CaseDocument::from_string(effective, "effective.toml");
+  const auto spec_again = read_case_spec(again);
+  again.reject_unknown_keys();
+  EXPECT_DOUBLE_EQ(spec_again.slope_deg, 10.0);
+}
+
+TEST(CaseDocument, UnknownKeyNamesFileLineAndKey) {
+  const std::string message = error_of(replaced("I0 = 0.279", "I0 = 0.279\nmu_infinity = 0.8"));
+  EXPECT_NE(message.find("case.toml:17"), std::string::npos) << message;
+  EXPECT_NE(message.find("material.mu_infinity"), std::string::npos) << message;
+}
+
+TEST(CaseDocument, UnknownSectionIsRejected) {
+  const std::string message = error_of(valid_case + "\n[colum]\nwidth_m = 1.0\n");
+  EXPECT_NE(message.find("[colum]"), std::string::npos) << message;
+}
+
+TEST(CaseDocument, WrongTypeSaysExpectedAndFound) {
+  const std::string message = error_of(replaced("width_m = 0.083", "width_m = \"wide\""));
+  EXPECT_NE(message.find("case.toml:7"), std::string::npos) << message;
+  EXPECT_NE(message.find("column.width_m"), std::string::npos) << message;
+  EXPECT_NE(message.find("expected a number > 0 [m]"), std::string::npos) << message;
+  EXPECT_NE(message.find("found the string \"wide\""), std::string::npos) << message;
+}
+
+TEST(CaseDocument, MissingRequiredKey) {
+  const std::string message = error_of(replaced("height_m = 0.05", ""));
+  EXPECT_NE(message.find("column.height_m"), std::string::npos) << message;
+  EXPECT_NE(message.find("missing"), std::string::npos) << message;
+}
+
+TEST(CaseDocument, OutOfRangeValues) {
+  EXPECT_NE(error_of(replaced("width_m = 0.083", "width_m = -0.083")).find("found -0.083"), std::string::npos);
+  EXPECT_NE(error_of(replaced("slope_deg = 10.0", "slope_deg = 90.0")).find("[0, 90)"), std::string::npos);
+  const std::string mu = error_of(replaced("mu_inf = 0.8391", "mu_inf = 0.5"));
+  EXPECT_NE(mu.find("material.mu_inf"), std::string::npos) << mu;
+  EXPECT_NE(mu.find(">= mu_s"), std::string::npos) << mu;
+  EXPECT_NE(error_of(replaced("bulk_density = 1590.0", "bulk_density = 3000.0")).find("solid fraction"),
+            std::string::npos);
+}
+
+TEST(CaseDocument, SyntaxErrorNamesTheLine) {
+  const std::string message = error_of(replaced("I0 = 0.279", "I0 = = 0.279"));
+  EXPECT_NE(message.find("case.toml:16"), std::string::npos) << message;
+  EXPECT_NE(message.find("syntax"), std::string::npos) << message;
+}
+
+TEST(CaseDocument, OverridesParseTomlValuesAndCatchTypos) {
+  CaseDocument document = CaseDocument::from_string(valid_case, "case.toml");
+  document.apply_override("column.height_m=0.166");
+  document.apply_override("case.name=renamed");           // bare word: a string
+  document.apply_override("run.output_times_s=[0.1, 0.2]");
+  const auto spec = read_case_spec(document);
+  document.reject_unknown_keys();
+  EXPECT_DOUBLE_EQ(spec.column.height, 0.166);
+  EXPECT_EQ(spec.name, "renamed");
+  ASSERT_EQ(spec.run.output_times.size(), 2u);
+  EXPECT_DOUBLE_EQ(spec.run.output_times[1], 0.2);
+
+  CaseDocument typo = CaseDocument::from_string(valid_case, "case.toml");
+  typo.apply_override("column.heigth_m=0.1");
+  read_case_spec(typo);
+  EXPECT_THROW(typo.reject_unknown_keys(), CaseError);
+  EXPECT_THROW(typo.apply_override("no_equals_sign"), CaseError);
+}
+
+TEST(CaseSpec, InclinedColumnGeometry) {
+  CaseDocument document = CaseDocument::from_string(valid_case, "case.toml");
+  const auto spec = read_case_spec(document);
+  const double theta = 10.0 * M_PI / 180.0;
+  // Gate meets the bed at d_i / cos(theta) (Liang & He 2014: d_inf = delta_d + d_i / cos theta).
+  EXPECT_NEAR(spec.gate_position_along_bed(), 0.083 / std::cos(theta), 1e-15);
+  // Trapezoid area d_i h_i + d_i^2 tan(theta) / 2 equals the integral of the normal thickness.
+  const int n = 20000;
+  double integral = 0.0;
+  const double length = spec.gate_position_along_bed();
+  for (int i = 0; i < n; ++i) integral += spec.initial_thickness((i + 0.5) * length / n) * length / n;
+  EXPECT_NEAR(integral, spec.initial_volume(), 1e-9);
+  EXPECT_NEAR(spec.initial_volume(), 0.083 * 0.05 + 0.5 * 0.083 * 0.083 * std::tan(theta), 1e-15);
+  EXPECT_EQ(spec.initial_thickness(length * 1.01), 0.0);
+}
+
+}  // namespace

@@ -1,0 +1,116 @@
+// Unit tests of arkode_stepper.hpp: the ARKODE stage-prox path against the hand-written
+// Shu–Osher SSP-RK2 stage-prox reference (numerics.md §4.5) on the sliding block, i.e. a uniform
+// layer on a periodic bed whose fluxes cancel exactly, so every cell obeys
+//   dq/dt = g h sin(theta) - mu g cos(theta) h sgn(q).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "problems/sliding_block.hpp"
+#include "runout/sh/arkode_stepper.hpp"
+#include "unit/sh/ssprk2_stage_prox_reference.hpp"
+
+namespace runout::sh {
+namespace {
+
+constexpr double slope = 20.0 * M_PI / 180.0;  // numerics.md §4.5: theta = 20 deg,
+const double mu = std::tan(30.0 * M_PI / 180.0);  // mu = tan 30 deg, u_0 = 1 m/s
+constexpr double depth = 0.1;
+constexpr double u0 = 1.0;
+constexpr long cells = 8;
+
+struct Block {
+  Grid grid = Grid::planar(cells, 1.0);
+  SemiDiscreteOperator op;
+  FrictionProx prox;
+  explicit Block(FrictionEvaluation evaluation = FrictionEvaluation::stage_start)
+      : op(grid, make_parameters()),
+        prox(BasalFriction::coulomb(mu), 9.81 * std::cos(slope), 1e-12, evaluation) {}
+  static SemiDiscreteParameters make_parameters() {
+    SemiDiscreteParameters p;
+    p.normal_gravity = 9.81 * std::cos(slope);
+    p.slope_gravity = 9.81 * std::sin(slope);
+    p.static_friction = mu;
+    p.left = p.right = BoundaryKind::periodic;
+    p.dry_depth = 1e-12;
+    return p;
+  }
+  std::vector<double> initial(double speed) const {
+    std::vector<double> y(2 * cells);
+    for (long i = 0; i < cells; ++i) {
+      y[2 * i] = depth;
+      y[2 * i + 1] = depth * speed;
+    }
+    return y;
+  }
+};
+
+const problems::SlidingBlock exact{slope, mu, u0};
+
+TEST(ArkodeStepper, StageProxEqualsTheShuOsherReferenceThroughTheStop) {
+  // Steps that straddle the stop (the clipping case where hook orderings differ) included; both
+  // the plain Shu–Osher form and the stop-within-step rule.
+  for (const auto evaluation : {FrictionEvaluation::stage_start, FrictionEvaluation::stage_end})
+  for (const bool stop_rule : {false, true}) {
+    for (const int steps : {7, 20, 31}) {  // t_s not on a step: no round-off knife edge
+      const double dt = 3.0 * exact.stop_time() / steps;
+      Block a(evaluation), b(evaluation);
+      ArkodeStepper stepper(a.op, a.prox, IntegratorKind::arkode_erk_stage_prox, a.initial(u0),
+                            0.0, stop_rule);
+      testing::Ssprk2StageProxReference reference(b.op, b.prox, b.initial(u0), stop_rule);
+      for (int n = 0; n < steps; ++n) {
+        stepper.step(dt);
+        reference.step(dt);
+        for (long i = 0; i < cells; ++i) {
+          ASSERT_NEAR(stepper.state()[2 * i + 1], reference.state()[2 * i + 1], 1e-15)
+              << "step " << n << " of " << steps << ", stop rule " << stop_rule;
+          ASSERT_EQ(stepper.state()[2 * i], depth);
+        }
+      }
+      if (stop_rule) {
+        // At rest exactly at 3 t_s: stopped within a step, and kept stopped by the prox.
+        EXPECT_EQ(stepper.state()[1], 0.0);
+      } else {
+        // numerics.md §4.5: in the plain form "after a stop, v halves every step": not zero.
+        EXPECT_GT(stepper.state()[1], 0.0);
+        EXPECT_LT(stepper.state()[1], depth * u0 * std::pow(0.5, steps / 3 - 2));
+      }
+      // Two RHS evaluations per step (the stage and the next step's first stage).
+      EXPECT_LE(stepper.rhs_evaluations(), 2 * steps + 1);
+    }
+  }
+}
+
+TEST(ArkodeStepper, EveryIntegratorKeepsABlockAtRest) {
+  // From rest below the angle of repose (tan 20 deg < tan 30 deg) the block must not move.
+  for (const auto kind : {IntegratorKind::arkode_erk_stage_prox, IntegratorKind::arkode_erk_heun_hooks,
+                          IntegratorKind::arkode_erk_lie_prox}) {
+    Block a;
+    ArkodeStepper stepper(a.op, a.prox, kind, a.initial(0.0), 0.0);
+    for (int n = 0; n < 50; ++n) stepper.step(1e-2);
+    for (long i = 0; i < cells; ++i) EXPECT_EQ(stepper.state()[2 * i + 1], 0.0) << to_string(kind);
+  }
+}
+
+// Velocity error at t = 0.8 t_s (before the stop) on fixed steps.
+double velocity_error(IntegratorKind kind, int steps) {
+  const double end = 0.8 * exact.stop_time();
+  Block a;
+  ArkodeStepper stepper(a.op, a.prox, kind, a.initial(u0), 0.0);
+  for (int n = 0; n < steps; ++n) stepper.step(end / steps);
+  return std::abs(stepper.state()[1] / depth - exact.velocity(end));
+}
+
+TEST(ArkodeStepper, ConstantDecelerationIsIntegratedExactly) {
+  // Before the stop the block's right-hand side g (sin(theta) - mu cos(theta)) is constant, so
+  // every consistent Runge–Kutta method with the friction in each stage is exact there
+  // (validation of the hook algebra; the orders are measured in tests/verification/sh).
+  for (const int steps : {10, 40}) {
+    EXPECT_LT(velocity_error(IntegratorKind::arkode_erk_stage_prox, steps), 1e-13);
+    EXPECT_LT(velocity_error(IntegratorKind::arkode_erk_heun_hooks, steps), 1e-13);
+  }
+}
+
+}  // namespace
+}  // namespace runout::sh

@@ -1,0 +1,114 @@
+// Hydrostatic column at rest (design/validation.md §4.1; numerics.md §1.8 "Hydrostatic check"):
+// a closed box of water-like or granular material released from the lattice at rest must keep
+// p = rho_0 g (H - z) and stay put.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "problems/hydrostatic.hpp"
+#include "runout/sph/isph_solver.hpp"
+#include "verification/sph/test_scenes.hpp"
+
+using namespace runout::sph;
+namespace rh = runout::common::rheology;
+
+namespace {
+
+struct HydrostaticResult {
+  double pressure_error = 0.0;   // RMS |p - p_exact| / (rho_0 g H) over interior particles
+  double max_displacement = 0.0; // [m]
+  double max_speed = 0.0;        // [m/s]
+  long spurious_surface = 0;     // surface particles below the top two rows
+};
+
+HydrostaticResult run_box(double dx, const rh::Material& material, rh::RheologyKind kind,
+                          const SphOptions& base, double end_time) {
+  // A box four times wider than deep; only the central half is compared with the hydrostatic
+  // profile (with no-slip frictional side walls a granular column is partly carried by the walls,
+  // the Janssen effect, near them).
+  const double width = 0.16, depth = 0.04;
+  SphOptions options = base;
+  options.spacing = dx;
+  IsphSolver solver(scenes::box_scene(width, depth, dx, material.bulk_density), material, kind,
+                    options);
+  solver.set_hydrostatic_pressure();
+  const auto initial = solver.positions();
+  while (solver.time() < end_time) solver.step(std::min(solver.stable_time_step(), end_time - solver.time() + 1e-15));
+  HydrostaticResult r;
+  const double rho0 = solver.reference_density(), g = 9.81;
+  double sum = 0.0;
+  long count = 0;
+  for (std::size_t a = 0; a < initial.size(); ++a) {
+    const Vec2 x = solver.positions()[a];
+    r.max_displacement = std::max(r.max_displacement, norm(x - initial[a]));
+    r.max_speed = std::max(r.max_speed, norm(solver.velocities()[a]));
+    if (std::abs(initial[a].x - 0.5 * width) > 0.25 * width) continue;
+    if (solver.free_surface()[a]) {
+      if (initial[a].y < depth - 2.0 * dx) ++r.spurious_surface;
+      continue;
+    }
+    // The free surface of the lattice is half a spacing above the top row (the p = 0 particles sit
+    // on it in the discrete problem): the exact depth is that of the top row.
+    const double exact = runout::problems::hydrostatic_pressure(rho0, g, depth - 0.5 * dx, x.y);
+    sum += std::pow((solver.pressure()[a] - exact) / (rho0 * g * depth), 2);
+    ++count;
+  }
+  r.pressure_error = std::sqrt(sum / static_cast<double>(count));
+  return r;
+}
+
+
+// Measured errors for every configuration; the assertions are the ones below.
+void report(const char* label, const HydrostaticResult& coarse, const HydrostaticResult& fine) {
+  std::printf("%s: dx 4 mm: error %.4g, disp %.3g m, speed %.3g m/s; dx 2 mm: error %.4g, "
+              "disp %.3g m, speed %.3g m/s\n",
+              label, coarse.pressure_error, coarse.max_displacement, coarse.max_speed,
+              fine.pressure_error, fine.max_displacement, fine.max_speed);
+}
+
+void expect_at_rest(const HydrostaticResult& coarse, const HydrostaticResult& fine) {
+  // Rest criteria of numerics.md §6: displacement < 0.1 dx, |v| < 1e-3 sqrt(g H).
+  EXPECT_LT(coarse.max_displacement, 0.1 * 4e-3);
+  EXPECT_LT(fine.max_displacement, 0.1 * 2e-3);
+  EXPECT_LT(coarse.max_speed, 1e-3 * std::sqrt(9.81 * 0.04));
+  EXPECT_LT(fine.max_speed, 1e-3 * std::sqrt(9.81 * 0.04));
+  // No spurious p = 0 particle inside (numerics.md §1.8).
+  EXPECT_EQ(coarse.spurious_surface, 0);
+  EXPECT_EQ(fine.spurious_surface, 0);
+}
+
+}  // namespace
+
+TEST(Hydrostatic, GranularColumnPressureConvergesAndParticlesStayPut) {
+  // Coulomb material (Liang & He eq. 5) with the paper's density-invariant source.
+  // At rest tau -> 0, so p = rho_0 g (H - z) (validation.md §4.1). The discrete pressure of a
+  // material held still by its rate-dependent viscosity also carries the kernel-sum deficit of the
+  // rows below the free surface divided by dt^2 (numerics.md §1.4, §1.6), an error that shrinks
+  // with the resolution (measured RMS 0.188 at H/dx = 10, 0.081 at H/dx = 20).
+  SphOptions options;
+  options.ppe_source = PpeSourceKind::density_invariant;
+  const rh::Material material = scenes::granular_material();
+  const double end_time = 0.2;  // 3.1 sqrt(H/g) with H = 0.04 m
+  const HydrostaticResult coarse = run_box(4e-3, material, rh::RheologyKind::coulomb, options, end_time);
+  const HydrostaticResult fine = run_box(2e-3, material, rh::RheologyKind::coulomb, options, end_time);
+  report("hydrostatic coulomb, density_invariant", coarse, fine);
+  EXPECT_LT(fine.pressure_error, coarse.pressure_error);  // converges under refinement
+  EXPECT_LT(fine.pressure_error, 0.10);  // accuracy target: 10 % of rho_0 g H at H/dx = 20
+  expect_at_rest(coarse, fine);
+}
+
+TEST(Hydrostatic, GranularCompressionOnlySourceStaysPut) {
+  // The compression-only source (no suction from kernel-sum deficits; the default for granular
+  // laws): measured RMS pressure error 0.029 (H/dx = 10) and 0.055 (H/dx = 20), not monotone in
+  // the resolution, so only the 10 % accuracy target and rest are asserted.
+  SphOptions options;
+  options.ppe_source = PpeSourceKind::compression_only;
+  const rh::Material material = scenes::granular_material();
+  const HydrostaticResult coarse = run_box(4e-3, material, rh::RheologyKind::coulomb, options, 0.2);
+  const HydrostaticResult fine = run_box(2e-3, material, rh::RheologyKind::coulomb, options, 0.2);
+  report("hydrostatic coulomb, compression_only", coarse, fine);
+  EXPECT_LT(fine.pressure_error, 0.10);
+  expect_at_rest(coarse, fine);
+}

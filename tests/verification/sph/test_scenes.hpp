@@ -1,0 +1,49 @@
+#pragma once
+// Small scenes shared by the ISPH verification tests.
+
+#include "runout/common/rheology/material.hpp"
+#include "runout/sph/scene.hpp"
+
+namespace runout::sph::scenes {
+
+// Glass-bead-like granular material of Liang & He 2014 §3 (mu_s = tan 31 deg, mu_inf = tan 40 deg,
+// I_0 = 0.279, bulk density 1590 kg/m^3 inferred from the paper's energies, validation.md);
+// d_s, rho_s, phi are case inputs not given by the paper.
+inline common::rheology::Material granular_material() {
+  common::rheology::Material m;
+  m.bulk_density = 1590.0;
+  m.mu_i = {0.6009, 0.8391, 0.279, 1e-3, 2650.0, 0.6};
+  m.regularisation.kind = common::rheology::RegularisationKind::shear_rate_smoothing;
+  m.regularisation.shear_rate_floor = 1e-3;
+  return m;
+}
+
+inline common::rheology::Material water(double viscosity) {
+  common::rheology::Material m;
+  m.bulk_density = 1000.0;
+  m.newtonian_viscosity = viscosity;
+  return m;
+}
+
+// Closed box [0, width] with a bed, filled to `depth` with a lattice of spacing dx.
+inline Scene box_scene(double width, double depth, double dx, double density, int layers = 3) {
+  Scene scene;
+  scene.spacing = dx;
+  scene.bulk_density = density;
+  scene.gravity = {0.0, -9.81};
+  scene.height_scale = depth;
+  add_lattice_block(scene.fluid, 0.0, width, 0.0, depth, dx);
+  scene.planes.has_bed = true;
+  scene.planes.has_left = true;
+  scene.planes.left_x = 0.0;
+  scene.planes.has_right = true;
+  scene.planes.right_x = width;
+  add_walls(scene, layers, 1.5 * depth);
+  scene.x_min = -layers * dx;
+  scene.x_max = width + layers * dx;
+  scene.y_min = -layers * dx;
+  scene.y_max = 10.0 * depth;
+  return scene;
+}
+
+}  // namespace runout::sph::scenes
