@@ -57,7 +57,7 @@ int run_command(const CommonOptions& options) {
   const auto rheologies = parse_rheologies(options.rheology);
   const fs::path out = options.out_directory.empty() ? fs::path("out") / loaded.spec.name
                                                      : fs::path(options.out_directory);
-  std::cout << "# runout run " << options.case_path << "\n# effective case:\n" << loaded.effective_toml;
+  std::cout << "# runout run " << options.case_path << "\n# effective case:\n" << loaded.effective_toml << std::flush;
 
   // 2. Well-posedness of the mu(I) parameters (Barker et al. 2015).
   for (const auto rheology : rheologies) {
@@ -72,7 +72,7 @@ int run_command(const CommonOptions& options) {
     for (const auto rheology : rheologies) {
       const std::string name = model_short_name(model) + "-" + common::rheology::to_string(rheology);
       const std::string features = enabled_features(model, rheology, loaded);
-      std::cout << "# " << name << " switched on: " << features << "\n";
+      std::cout << "# " << name << " switched on: " << features << "\n" << std::flush;
       StagedDirectory staged(out, name);
       common::RunMetadata metadata{model_name(model), common::rheology::to_string(rheology), options.command_line,
                                    loaded.effective_toml, "", features};

@@ -150,9 +150,17 @@ double ProfileSolver::stable_step() const {
   if (numerics_.fixed_step > 0.0) {
     dt = numerics_.fixed_step;
   } else {
-    const double speed = operator_->max_wave_speed(state());
-    dt = speed > 0.0 ? numerics_.cfl * problem_.grid.dx / speed
-                     : std::numeric_limits<double>::infinity();
+    if (problem_.grid.axisymmetric) {
+      // The radial CFL condition on the cell's volume-to-face length (semi_discrete.hpp): the
+      // axis cell empties through a face of area dx from a volume dx^2/2, twice as fast as a
+      // planar cell at the same speed.
+      const double rate = operator_->max_wave_speed_per_length(state());
+      dt = rate > 0.0 ? numerics_.cfl / rate : std::numeric_limits<double>::infinity();
+    } else {
+      const double speed = operator_->max_wave_speed(state());
+      dt = speed > 0.0 ? numerics_.cfl * problem_.grid.dx / speed
+                       : std::numeric_limits<double>::infinity();
+    }
   }
   if (numerics_.max_step > 0.0) dt = std::min(dt, numerics_.max_step);
   if (!std::isfinite(dt)) {

@@ -202,23 +202,43 @@ void SemiDiscreteOperator::evaluate(const double* state, double* derivative) {
   }
 }
 
-double SemiDiscreteOperator::max_wave_speed(const double* state) const {
+// |u| + c of cell i (|u| + 2c next to a dry cell), 0 for a dry cell [m/s].
+double SemiDiscreteOperator::cell_wave_speed(const double* state, long i) const {
   const long n = grid_.cells;
+  const double h = state[2 * i];
+  if (!(h > 0.0)) return 0.0;
   const double k_max =
       std::max(parameters_.earth_pressure.active, parameters_.earth_pressure.passive) *
       parameters_.normal_gravity;
   const double dry = parameters_.dry_depth;
+  const double c = std::sqrt(k_max * h);
+  const double u = std::abs(cell_velocity(h, state[2 * i + 1], dry));
+  const bool next_to_dry =
+      (i > 0 && state[2 * (i - 1)] <= dry) || (i + 1 < n && state[2 * (i + 1)] <= dry);
+  return u + (next_to_dry ? 2.0 : 1.0) * c;
+}
+
+double SemiDiscreteOperator::max_wave_speed(const double* state) const {
   double speed = 0.0;
-  for (long i = 0; i < n; ++i) {
-    const double h = state[2 * i];
-    if (!(h > 0.0)) continue;
-    const double c = std::sqrt(k_max * h);
-    const double u = std::abs(cell_velocity(h, state[2 * i + 1], dry));
-    const bool next_to_dry = (i > 0 && state[2 * (i - 1)] <= dry) ||
-                             (i + 1 < n && state[2 * (i + 1)] <= dry);
-    speed = std::max(speed, u + (next_to_dry ? 2.0 : 1.0) * c);
-  }
+  for (long i = 0; i < grid_.cells; ++i) speed = std::max(speed, cell_wave_speed(state, i));
   return speed;
+}
+
+double SemiDiscreteOperator::max_wave_speed_per_length(const double* state) const {
+  double rate = 0.0;
+  for (long i = 0; i < grid_.cells; ++i) {
+    const double speed = cell_wave_speed(state, i);
+    if (speed > 0.0) {
+      // The half-cell argument of MUSCL positivity (h_i = (h_i^- + h_i^+)/2, each half backing
+      // one face) needs dt s A_{i+-1/2} <= V_i/2; on the axis cell the mirror ghost makes the
+      // minmod slope 0, so the whole volume V_0 backs its only face: l_0 = 2 V_0/A_{1/2} = dx.
+      const double inner = grid_.face_area[i], outer = grid_.face_area[i + 1];
+      const double length = inner == 0.0 ? 2.0 * grid_.volume[i] / outer
+                                          : grid_.volume[i] / std::max(inner, outer);
+      rate = std::max(rate, speed / length);
+    }
+  }
+  return rate;
 }
 
 }  // namespace runout::sh

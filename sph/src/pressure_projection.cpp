@@ -5,8 +5,6 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -170,14 +168,6 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
   cg.setMaxIterations(in.max_iterations);
   cg.compute(matrix);
   const Eigen::VectorXd solution = cg.solveWithGuess(rhs, guess);
-  if (cg.info() != Eigen::Success && std::getenv("SPH_DEBUG_PPE")) {
-    double min_diag = 1e300; long bad = 0;
-    for (long r = 0; r < unknowns; ++r) min_diag = std::min(min_diag, matrix.coeff(r, r));
-    for (long k = 0; k < matrix.nonZeros(); ++k) if (!std::isfinite(matrix.valuePtr()[k])) ++bad;
-    SpMat t = matrix.transpose();
-    std::fprintf(stderr, "PPE debug: min diag %g, non-finite %ld, asym %g, rhs norm %g, guess norm %g\n",
-                 min_diag, bad, (matrix - t).norm() / matrix.norm(), rhs.norm(), guess.norm());
-  }
   report.iterations = cg.iterations();
   report.error = cg.error();
   report.success = cg.info() == Eigen::Success;

@@ -57,8 +57,11 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
       << " m\n"
       << "sph: predictor " << to_string(options.predictor) << ", stress gradient "
       << to_string(options.stress_gradient) << "\n"
-      << "sph: PPE density-invariant (eq. 18), CG + Jacobi, rtol " << options.ppe_rtol
-      << ", mirrored walls, Adami wall pressure in eq. (15)\n"
+      << "sph: PPE eq. (18), source " << to_string(resolved_source(options.ppe_source, rheology))
+      << ", CG + Jacobi, rtol " << options.ppe_rtol << ", mirrored walls (Neumann "
+      << to_string(options.wall_neumann) << "), Adami wall pressure in eq. (15)\n"
+      << "sph: surface pressure in the rheology " << options.surface_pressure_layers
+      << " layers, shifting " << (options.shifting ? "lind2012" : "off") << "\n"
       << "sph: free surface two-step (eqs. 24-27 corrected), c_1 = "
       << options.free_surface_threshold << ", cone " << options.free_surface_cone_deg << " deg\n"
       << "sph: walls " << options.wall_layers << " dummy layers, no slip; back wall normal to the bed"
@@ -132,13 +135,13 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
     max_ppe_error = std::max(max_ppe_error, stats.ppe_error);
     const double t = solver.time();
     const bool output_now = next_output < outputs.size() && t >= outputs[next_output] * (1.0 - 1e-12);
-    if (spec.run.write_time_series || true) {
-      if (spec.run.time_series_interval <= 0.0 || t - last_row >= spec.run.time_series_interval ||
-          output_now) {
-        const Energies e = add_row();
-        stop.update(t, e.kinetic);
-        last_row = t;
-      }
+    // The record always holds the time series (the stop detection and the summary use it);
+    // spec.run.write_time_series only decides whether RunOutput writes it.
+    if (spec.run.time_series_interval <= 0.0 || t - last_row >= spec.run.time_series_interval ||
+        output_now) {
+      const Energies e = add_row();
+      stop.update(t, e.kinetic);
+      last_row = t;
     }
     if (output_now) {
       if (control.output && spec.run.write_fields) control.output->write_snapshot(make_snapshot(solver));

@@ -37,7 +37,8 @@
 //                                                  the stage end: 1st order where h varies); see
 //                                                  basal_friction.hpp
 //   cfl                  0.4                       Courant number dt max(|u| + c)/dx, in (0, 1] [-]
-//                                                  (|u| + 2c next to dry cells; <= 0.5 keeps h >= 0)
+//                                                  (|u| + 2c next to dry cells; <= 0.5 keeps h >= 0;
+//                                                  axisymmetric: dx -> V_i/max(A), dx/2 on the axis)
 //   max_step_s           0 (none)                  upper bound on dt [s]
 //   max_steps            10000000                  the run fails beyond this many steps [-]
 //   dry_depth_fraction   1e-9                      h_dry = this x h_i: below it u := 0 and q := 0 [-]

@@ -71,7 +71,14 @@ class ProfileSolver {
   ProfileSolver(const ProfileProblem& problem, const ProfileNumerics& numerics);
   ~ProfileSolver();
 
-  // The step the CFL condition allows now (or numerics.fixed_step), capped by max_step [s].
+  // The step the CFL condition allows now (or numerics.fixed_step), capped by max_step [s]:
+  // cfl dx / max(|u| + c) on a planar grid, cfl / max((|u| + c)/l_i) on a radial one with the
+  // positivity length l_i of SemiDiscreteOperator::max_wave_speed_per_length (3 dx/4 in the
+  // cell next to the axis cell, -> dx outwards). Measured on 2e5 random radial states (h >= 0,
+  // |u| <= 10 m/s, 40 cells, one Euler step of L): none at cfl = 0.5, the first negative depths
+  // at 0.55 in the axis cell (where the bound 1/2 is sharp) with either rule, planar cells from
+  // 0.75 on; the argument's bound cfl <= 1/2 covers every radial cell only with l_i (cell 1
+  // would otherwise need cfl <= 3/8).
   double stable_step() const;
   // One step of size dt; checks the state (throws common::SimulationError).
   void step(double dt);

@@ -68,6 +68,13 @@ class SemiDiscreteOperator {
   void evaluate(const double* state, double* derivative);
   // max over cells of |u| + c (|u| + 2c next to a dry cell: the dry-front speed) [m/s].
   double max_wave_speed(const double* state) const;
+  // max over cells of (|u| + c) / l_i with the cell's positivity length l_i = V_i / max(A_{i-1/2},
+  // A_{i+1/2}) [1/s]: dx on a planar grid; on a radial grid (2i + 1) dx / (2i + 2) in cell i >= 1
+  // (3 dx/4 in cell 1, -> dx far from the axis), and dx on the axis cell, whose minmod slope is 0
+  // (mirror ghost) so that all of V_0 = dx^2/2 backs its one face A = dx. The MUSCL half-cell
+  // argument then gives h >= 0 for cfl <= 1/2 in every cell as on a planar grid
+  // (profile_solver.hpp).
+  double max_wave_speed_per_length(const double* state) const;
 
   const Grid& grid() const { return grid_; }
   const SemiDiscreteParameters& parameters() const { return parameters_; }
@@ -76,6 +83,7 @@ class SemiDiscreteOperator {
 
  private:
   void fill_extended(const double* state, long first, long last);
+  double cell_wave_speed(const double* state, long i) const;
   Grid grid_;
   SemiDiscreteParameters parameters_;
   // Extended arrays with two ghost cells on each side: index i + 2 is cell i.

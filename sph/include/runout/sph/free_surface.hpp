@@ -8,8 +8,8 @@
 //      a candidate is free surface iff no fluid neighbour b lies strictly inside the cone
 //      n . (x_b - x_a)/|x_b - x_a| > cos(cone), cone = 45 deg (eq. 27 has its inequality reversed).
 // The gradient sum runs over fluid and wall dummy particles (a wall is no free surface); the cone
-// test over fluid neighbours only (wall dummies above the fluid level do not cover a surface). A particle with fewer than `min_neighbours`
-// fluid neighbours, or a vanishing gradient sum while being sparse, is free surface too (an isolated
+// test over fluid neighbours only (wall dummies above the fluid level do not cover a surface).
+// A particle with fewer than `min_neighbours` fluid neighbours is free surface too (an isolated
 // splash particle has no interior to belong to; the paper does not treat it).
 
 #include <cstddef>

@@ -9,7 +9,14 @@
 //  4. corrector, eq. (15): v^dagger = v* - dt grad p^{n+1}/rho (walls: Adami pressure);
 //  5. predictor "semi_implicit" (default): v^{n+1} = (I - dt L_eta^n)^-1 v^dagger, the frozen-eta
 //     Morris viscous step (numerics.md §1.11 option c); "explicit": v^{n+1} = v^dagger (eq. 19);
-//  6. x^{n+1} = x^n + (v^n + v^{n+1}) dt/2, eq. (20).
+//  6. x^{n+1} = x^n + (v^n + v^{n+1}) dt/2, eq. (20); optional shifting (shifting.hpp); a
+//     particle closer than dx/4 to a wall plane is put back there (safeguard, counted).
+//
+// Further choices the paper leaves open (design/numerics.md §1.2): the PPE source (see
+// resolved_source below), mirrors with the hydrostatic extension p_b + rho_0 g.(x' - x_b)
+// (dp/dn = rho_0 g.n, SphOptions::wall_neumann), a pressure floor of half a layer of overburden
+// for free-surface particles in the rheology (SphOptions::surface_pressure_layers), isolated or
+// Dirichlet-less clusters get p = 0.
 //
 // deviation from numerics.md §1.11 (c): the implicit viscous step comes after the projection, not
 // before it. With eta ~ mu P/|gamma_dot| frozen from a state at rest (|gamma_dot| -> floor), an

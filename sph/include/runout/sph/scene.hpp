@@ -13,9 +13,13 @@
 // deviation from Liang & He 2014 / case_spec.hpp: on an inclined bed the back wall of the lab is
 // vertical; here it is perpendicular to the bed at s = 0. The column is the lab column
 // (0 <= s <= d_i / cos(theta), bed-normal thickness CaseSpec::initial_thickness(s)) cut off by
-// that perpendicular wall, so the small wedge between the vertical lab wall and the bed normal
-// (area h_i^2 tan(theta)/2 ... per unit width, order theta h_i^2) is missing and the back wall
-// leans down-slope by theta. The particle mass is the true one, the initial volume is reported.
+// that perpendicular wall, and the back wall leans down-slope by theta: the initial column is the
+// lab column with x measured along the bed from the foot of the back wall (the lattice fills
+// 0 < x < d_i/cos(theta), 0 < y < initial_thickness(x)); the lab wedge between the vertical wall
+// and the bed normal through its foot (about h_i^2 tan(theta)/2 per unit width) is not
+// represented, and the material in contact with the back wall slides along a wall tilted by
+// theta. Both particle volume and the case's volume are reported (counters
+// initial_volume_particles_m2, initial_volume_case_m2).
 
 #include <cstddef>
 #include <vector>

@@ -1,0 +1,36 @@
+// The [sph] table (sph/options.hpp): required spacing, defaults, choices and cross-key checks.
+
+#include <gtest/gtest.h>
+
+#include "runout/common/case_document.hpp"
+#include "runout/sph/options.hpp"
+
+using runout::common::CaseDocument;
+using runout::common::CaseError;
+using namespace runout::sph;
+
+TEST(SphOptions, ReadsKeysAndDefaults) {
+  auto document = CaseDocument::from_string(
+      "[sph]\nspacing_m = 2e-3\npredictor = \"explicit\"\nstress_gradient = \"khayyer\"\n"
+      "ppe_source = \"density_invariant\"\nshifting = true\n",
+      "test.toml");
+  const SphOptions o = read_options(document);
+  EXPECT_EQ(o.spacing, 2e-3);
+  EXPECT_EQ(o.predictor, PredictorKind::explicit_stress);
+  EXPECT_EQ(o.stress_gradient, StressGradientKind::khayyer);
+  EXPECT_EQ(o.ppe_source, PpeSourceKind::density_invariant);
+  EXPECT_TRUE(o.shifting);
+  EXPECT_EQ(o.h_over_dx, 1.3);  // documented default (numerics.md §1.3)
+  EXPECT_EQ(o.wall_neumann, WallNeumannKind::hydrostatic);
+  document.reject_unknown_keys();  // every key above was read
+}
+
+TEST(SphOptions, RejectsMissingSpacingBadChoiceAndThinWalls) {
+  auto missing = CaseDocument::from_string("[sph]\nh_over_dx = 1.3\n", "a.toml");
+  EXPECT_THROW(read_options(missing), CaseError);
+  auto choice = CaseDocument::from_string("[sph]\nspacing_m = 1e-3\npredictor = \"implicit\"\n", "b.toml");
+  EXPECT_THROW(read_options(choice), CaseError);
+  // 2 layers cover 2 dx < 2h = 2.6 dx: the kernel support would stick out of the wall.
+  auto thin = CaseDocument::from_string("[sph]\nspacing_m = 1e-3\nwall_layers = 2\n", "c.toml");
+  EXPECT_THROW(read_options(thin), CaseError);
+}
