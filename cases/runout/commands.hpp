@@ -1,6 +1,6 @@
 #pragma once
 // Subcommands of the runout executable. Each returns the process exit status:
-// 0 success, 1 a check outside its tolerance, 2 bad input (case file, option), 3 a run that went unstable.
+// 0 success, 2 bad input (case file, option), 3 a run that went unstable.
 
 #include <string>
 #include <vector>

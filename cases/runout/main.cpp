@@ -10,7 +10,7 @@
 // Description: an incompressible SPH model (Liang & He 2014, J. Mountain Sci. 11(6)) and a
 // Savage–Hutter depth-averaged model (finite volumes, SUNDIALS ARKODE) of the same case file,
 // with conventional Mohr–Coulomb or mu(I) (Jop et al. 2006) friction from one shared module.
-// Exit status: 0 ok, 1 check failed, 2 bad input, 3 a run went unstable.
+// Exit status: 0 ok, 2 bad input (case file or option), 3 a run went unstable or failed.
 #include <CLI/CLI.hpp>
 #include <iostream>
 

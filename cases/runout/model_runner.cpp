@@ -30,6 +30,10 @@ std::vector<RheologyKind> parse_rheologies(const std::string& choice) {
 common::RunRecord run_model(Model model, RheologyKind rheology, const LoadedCase& loaded,
                             const common::RunControl& control) {
   if (model == Model::sph) return sph::simulate(loaded.spec, loaded.sph_options, rheology, control);
+  if (rheology == RheologyKind::newtonian) {
+    throw std::invalid_argument("--rheology newtonian: the Savage–Hutter model has basal friction laws only "
+                                "(coulomb, mu_i); run newtonian with --model sph");
+  }
   return sh::simulate(loaded.spec, loaded.sh_options, rheology, control);
 }
 

@@ -1,5 +1,6 @@
 #include "reference_scaling.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace runout::app {
@@ -14,7 +15,8 @@ std::optional<ExperimentalDeposit> experimental_deposit(const common::CaseSpec& 
     return ExperimentalDeposit{runout, height, "Lube et al. 2005 scaling"};
   }
   const double runout = (a < 1.7 ? 1.24 * a : 1.6 * std::sqrt(a)) * d;
-  const double height = (a < 0.74 ? a : 0.88 * std::pow(a, 1.0 / 6.0)) * d;
+  // A deposit is never taller than the column: 0.88 a^{1/6} exceeds a for 0.74 < a < 0.86.
+  const double height = (a < 0.74 ? a : std::min(a, 0.88 * std::pow(a, 1.0 / 6.0))) * d;
   return ExperimentalDeposit{runout, height, "Lube et al. 2004 scaling"};
 }
 

@@ -37,10 +37,14 @@ class StagedDirectory {
     if (!committed_) fs::remove_all(staging_, ignored);
   }
   const fs::path& path() const { return staging_; }
+  // Old results move aside first and are deleted only once the new ones are in place.
   void commit() {
-    fs::remove_all(final_);
+    const fs::path old = final_.string() + ".old-" + std::to_string(getpid());
+    const bool had_old = fs::exists(final_);
+    if (had_old) fs::rename(final_, old);
     fs::rename(staging_, final_);
     committed_ = true;
+    if (had_old) fs::remove_all(old);
   }
 
  private:
@@ -55,13 +59,25 @@ int run_command(const CommonOptions& options) {
   LoadedCase loaded = load_case(options.case_path, options.overrides);
   const auto models = parse_models(options.model);
   const auto rheologies = parse_rheologies(options.rheology);
+  for (const auto model : models) {
+    for (const auto rheology : rheologies) {
+      if (model == Model::savage_hutter && rheology == common::rheology::RheologyKind::newtonian) {
+        throw std::invalid_argument("--rheology newtonian: the Savage–Hutter model has basal friction laws only "
+                                    "(coulomb, mu_i); run newtonian with --model sph");
+      }
+    }
+  }
   const fs::path out = options.out_directory.empty() ? fs::path("out") / loaded.spec.name
                                                      : fs::path(options.out_directory);
   std::cout << "# runout run " << options.case_path << "\n# effective case:\n" << loaded.effective_toml << std::flush;
 
-  // 2. Well-posedness of the mu(I) parameters (Barker et al. 2015).
+  // 2. Well-posedness of the mu(I) parameters (Barker et al. 2015), and whether the depth-averaged
+  //    Coulomb bed (tan delta) and mu(I) bed (mu(I_bar) >= mu_s) start from the same friction.
   for (const auto rheology : rheologies) {
     if (rheology == common::rheology::RheologyKind::mu_i) report_wellposedness(loaded.spec.material, std::cerr);
+  }
+  for (const auto model : models) {
+    if (model == Model::savage_hutter) report_bed_friction_consistency(loaded.spec.material, std::cerr);
   }
 
   // 3. Run each model with each rheology.
@@ -76,6 +92,7 @@ int run_command(const CommonOptions& options) {
       StagedDirectory staged(out, name);
       common::RunMetadata metadata{model_name(model), common::rheology::to_string(rheology), options.command_line,
                                    loaded.effective_toml, "", features};
+      metadata.write_time_series = loaded.spec.run.write_time_series;
       metadata.coordinates = loaded.spec.geometry == common::Geometry::planar
                                  ? "s along the bed from the back wall, n normal to the bed [m]"
                                  : "r radius, z height [m]";

@@ -19,10 +19,12 @@ std::string format(const char* pattern, double value) {
 void print_row(std::ostream& out, const std::string& model, const std::string& rheology, double runout,
                double final_spread, double final_height, double b, const std::string& stop,
                const std::string& resolution, const std::string& wall, double column_width) {
+  // b is a deposit property: "-" while the material still moves (NaN), "inf" with no heap left.
+  const std::string b_text = std::isnan(b) ? "-" : (std::isinf(b) ? "inf" : format("%.2f", b));
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %-9s %10.4f %8.3f %9.4f %9.4f %8.3f %7.2f %9s %16s %9s\n",
+  std::snprintf(line, sizeof line, "%-14s %-9s %10.4f %8.3f %9.4f %9.4f %8.3f %7s %9s %16s %9s\n",
                 model.c_str(), rheology.c_str(), runout, runout / column_width, final_spread, final_height,
-                final_height / column_width, b, stop.c_str(), resolution.c_str(), wall.c_str());
+                final_height / column_width, b_text.c_str(), stop.c_str(), resolution.c_str(), wall.c_str());
   out << line;
 }
 
@@ -54,6 +56,7 @@ void print_runout_table(std::ostream& out, const common::CaseSpec& spec,
   } else {
     out << "  experiment: no published scaling law for this geometry in the validation notes\n";
   }
+  out << "  moving: not stopped by end_time_s, so delta_d, d_inf and h_inf are values at end_time_s\n";
   out << "  delta_d: front travel beyond the gate along the bed; front = farthest point covered by a layer "
          "of thickness >= "
       << format("%.3g", spec.diagnostics.front_thickness) << " m\n";

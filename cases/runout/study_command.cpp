@@ -96,12 +96,27 @@ double exact_dam_break_front(const common::CaseSpec& spec, double time) {
 
 int study_convergence_command(const CommonOptions& options, const std::vector<std::string>& ladder_texts) {
   const auto models = parse_models(options.model);
-  const auto rheologies = parse_rheologies(options.rheology == "both" ? "coulomb" : options.rheology);
+  const auto rheologies = parse_rheologies(options.rheology);
   const LoadedCase base = load_case(options.case_path, options.overrides);
   const fs::path out = options.out_directory.empty() ? fs::path("out") / base.spec.name
                                                      : fs::path(options.out_directory);
   fs::create_directories(out);
   const bool exact_available = base.study_exact == "dam_break_front";
+  if (exact_available) {
+    // The fan is exact on a frictionless bed (Ritter 1892) until the rarefaction reaches the back
+    // wall at t = d_i / c0; after that the reflected wave may change it. (An inclined bed with
+    // theta > delta (Mangeney et al. 2000) needs a uniform reservoir, which this column is not.)
+    const double c0 = std::sqrt(base.spec.gravity * base.spec.column.height);
+    const double reflection_time = base.spec.column.width / c0;
+    if (base.spec.material.bed_friction_deg != 0.0 || options.rheology != "coulomb" ||
+        base.spec.run.end_time > reflection_time) {
+      throw std::invalid_argument(
+          base.spec.source_path + ": [study] exact = \"dam_break_front\" needs bed_friction_deg = 0, "
+          "--rheology coulomb and end_time_s <= d_i / sqrt(g h_i) = " + std::to_string(reflection_time) +
+          " s; found bed_friction_deg = " + std::to_string(base.spec.material.bed_friction_deg) + ", --rheology " +
+          options.rheology + ", end_time_s = " + std::to_string(base.spec.run.end_time));
+    }
+  }
 
   for (const auto model : models) {
     std::vector<Ladder> ladders;

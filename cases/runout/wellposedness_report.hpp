@@ -11,4 +11,9 @@ namespace runout::app {
 
 void report_wellposedness(const common::rheology::Material& material, std::ostream& out);
 
+// The depth-averaged Coulomb bed uses tan(bed_friction_deg); its mu(I) bed uses mu(I_bar), which
+// tends to mu_s at rest. A warning when |tan(delta) - mu_s| > 1e-3: then the two runs differ by
+// more than rate dependence.
+void report_bed_friction_consistency(const common::rheology::Material& material, std::ostream& out);
+
 }  // namespace runout::app

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <toml++/toml.h>
@@ -13,6 +14,7 @@ struct CaseDocument::Impl {
   toml::table table;
   std::set<std::string> read_keys;   // "section.key" of every key some Section asked for
   std::set<std::string> known_sections;
+  std::map<std::string, std::string> overrides;  // "section.key" -> the --set assignment that set it
 };
 
 namespace {
@@ -91,8 +93,12 @@ std::string location(const std::string& source, const toml::node* node) {
 
 void Section::fail(const std::string& key, const std::string& expected, const std::string& found) const {
   const toml::node* node = find_node(document_->impl_->table, name_, key);
-  throw CaseError(location(document_->source_, node) + ": key '" + name_ + "." + key + "': expected " +
-                  expected + ", found " + found);
+  const auto override_of = document_->impl_->overrides.find(name_ + "." + key);
+  // A value from the command line is named by its --set, not by a line of the file.
+  const std::string where = override_of != document_->impl_->overrides.end()
+                                ? document_->source_ + ": --set " + override_of->second
+                                : location(document_->source_, node);
+  throw CaseError(where + ": key '" + name_ + "." + key + "': expected " + expected + ", found " + found);
 }
 
 bool Section::has(const std::string& key) const {
@@ -284,6 +290,7 @@ void CaseDocument::apply_override(const std::string& assignment) {
     sec = impl_->table.get_as<toml::table>(section);
   }
   sec->insert_or_assign(key, std::move(*parsed.get("v")));
+  impl_->overrides[path] = assignment;
 }
 
 Section CaseDocument::section(const std::string& name) {
@@ -310,7 +317,10 @@ void CaseDocument::reject_unknown_keys() const {
     for (const auto& [key, value] : *sec) {
       const std::string full = section + "." + std::string(key.str());
       if (impl_->read_keys.count(full) == 0) {
-        throw CaseError(location(source_, &value) + ": unknown key '" + full + "' (misspelt, or not used by this case)");
+        const auto override_of = impl_->overrides.find(full);
+        const std::string where = override_of != impl_->overrides.end() ? source_ + ": --set " + override_of->second
+                                                                         : location(source_, &value);
+        throw CaseError(where + ": unknown key '" + full + "' (misspelt, or not used by this case)");
       }
     }
   }

@@ -275,13 +275,17 @@ void RunOutput::write_record(const RunRecord& record) {
                                 " positions but " + std::to_string(profile.thickness.size()) +
                                 " thicknesses");
   }
-  output::write_text_file_atomically(join(directory_, "time_series.csv"),
-                                     time_series_csv(record.time_series));
+  if (metadata_.write_time_series) {
+    output::write_text_file_atomically(join(directory_, "time_series.csv"),
+                                       time_series_csv(record.time_series));
+  }
   const RunSummary& summary = record.summary;
   output::write_hdf5_file_atomically(join(directory_, "run.h5"), [&](H5::H5File& file) {
     write_provenance(file, metadata_, summary.end_time, summary.steps);
     write_summary_attributes(file, summary);
-    write_time_series_datasets(file, record.time_series, is_axisymmetric(metadata_));
+    if (metadata_.write_time_series) {
+      write_time_series_datasets(file, record.time_series, is_axisymmetric(metadata_));
+    }
     H5::Group group = file.createGroup("final_profile");
     const std::size_t n = profile.position.size();
     output::write_double_dataset(group, "position", profile.position, n, 0, "m");

@@ -69,9 +69,8 @@ double column_energy_scale(const CaseSpec& spec) {
 
 StopDetector StopDetector::for_case(const CaseSpec& spec) {
   const double threshold = spec.diagnostics.stop_kinetic_fraction * column_energy_scale(spec);
-  double hold_time = spec.diagnostics.stop_hold_time;
-  if (!(hold_time > 0.0)) hold_time = 0.1 * std::sqrt(spec.column.height / spec.gravity);
-  return StopDetector(threshold, hold_time);
+  // The hold time is the case's (read_case_spec defaults it to 0.1 sqrt(h_i/g)); 0 is allowed.
+  return StopDetector(threshold, spec.diagnostics.stop_hold_time);
 }
 
 bool StopDetector::update(double time, double kinetic_energy) {
@@ -90,17 +89,18 @@ std::optional<double> StopDetector::stop_time() const {
   return below_since_;
 }
 
-void fill_deposit_metrics(const CaseSpec& spec, const DepthProfile& final_profile,
-                          RunSummary& summary) {
+void fill_deposit_metrics(const CaseSpec& spec, double initial_front, const DepthProfile& final_profile,
+                          bool stopped, RunSummary& summary) {
   double threshold = spec.diagnostics.front_thickness;
   if (!(threshold > 0.0)) threshold = spec.material.mu_i.grain_diameter;  // default: one d_s
   const double gate = spec.gate_position_along_bed();                     // d_i / cos(theta)
   const double front = front_position(final_profile, threshold);
-  // delta_d >= 0: a deposit that ends behind the gate (thresholding) has not run out.
-  summary.runout = std::max(0.0, front - gate);
+  summary.runout = std::max(0.0, front - initial_front);
   summary.final_spread = summary.runout + gate;
-  summary.final_height = height_at_origin(final_profile);
-  summary.b = rate_dependence_b(summary.final_spread, spec.column.width, summary.final_height);
+  const double wall_thickness = height_at_origin(final_profile);
+  summary.final_height = wall_thickness < threshold ? 0.0 : wall_thickness / std::cos(spec.slope_rad());
+  summary.b = stopped ? rate_dependence_b(summary.final_spread, spec.column.width, summary.final_height)
+                      : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace runout::common

@@ -202,7 +202,8 @@ common::RunRecord simulate(const common::CaseSpec& spec, const ShOptions& option
   summary.case_name = spec.name;
   summary.model = "savage_hutter";
   summary.rheology = rheology::to_string(rheology);
-  common::fill_deposit_metrics(spec, record.final_profile, summary);
+  common::fill_deposit_metrics(spec, record.time_series.front().front_position, record.final_profile,
+                               stop.stopped(), summary);
   summary.stopped = stop.stopped();
   summary.stop_time = stop.stop_time();
   summary.resolution = n;
@@ -230,7 +231,11 @@ std::string enabled_features(const common::CaseSpec& spec, const ShOptions& opti
       << "  cells = " << problem.grid.cells << ", domain_length = " << problem.grid.length
       << " m (" << (options.domain_length > 0.0 ? "case" : "automatic") << "), dx = "
       << problem.grid.dx << " m, cells across the column = "
-      << spec.gate_position_along_bed() / problem.grid.dx << "\n"
+      << spec.gate_position_along_bed() / problem.grid.dx
+      << (spec.gate_position_along_bed() / problem.grid.dx < 20.0
+              ? " (WARNING: under 20 cells across the column; raise savage_hutter.cells or set domain_length_m)"
+              : "")
+      << "\n"
       << "  flux = " << to_string(options.flux)
       << ", reconstruction = " << to_string(options.reconstruction)
       << ", static_interfaces = " << (options.static_interfaces ? "true" : "false") << "\n"

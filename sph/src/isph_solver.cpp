@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <cstdlib>
 
 #include "runout/common/run_control.hpp"
 #include "runout/sph/density.hpp"
@@ -301,7 +302,18 @@ StepStatistics IsphSolver::step(double dt) {
   pressure_all.insert(pressure_all.end(), wall_p.begin(), wall_p.end());
   std::vector<double> density_star_all(density_star);
   density_star_all.resize(nr, reference_density_);
-  const std::vector<Vec2> pressure_acc = pressure_acceleration(
+  std::vector<Vec2> pressure_acc;
+  if (getenv("MIRRORCORR")) {
+    for (std::size_t k = 0; k < mirrors.parent.size(); ++k) {
+      const std::size_t b = mirrors.parent[k];
+      double pm = pressure_[b];
+      if (ppe.hydrostatic_mirrors) pm += reference_density_ * dot(scene_.gravity, mirrors.position[k] - position_star[b]);
+      pressure_all.push_back(pm);
+      density_star_all.push_back(density_star[b]);
+    }
+    pressure_acc = mirrored_pressure_acceleration(points_star, list_star, nf, nr, mass_, density_star_all, pressure_all, kernel_);
+  } else
+  pressure_acc = pressure_acceleration(
       points_star, list_star, nf, nr, mass_, density_star_all, pressure_all, kernel_);
   std::vector<Vec2> velocity_new(nf);
   for (std::size_t a = 0; a < nf; ++a) velocity_new[a] = velocity_star[a] + dt * pressure_acc[a];

@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <Eigen/SparseCholesky>
 
 namespace runout::sph {
 
@@ -171,6 +173,14 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
   report.iterations = cg.iterations();
   report.error = cg.error();
   report.success = cg.info() == Eigen::Success;
+  if (!report.success) {  // DEBUG
+    SpMat t = matrix.transpose();
+    double asym = (SpMat(matrix - t)).norm();
+    double dmin = 1e300, dmax = 0; for (long i = 0; i < unknowns; ++i) { dmin = std::min(dmin, matrix.coeff(i,i)); dmax = std::max(dmax, matrix.coeff(i,i)); }
+    fprintf(stderr, "DEBUG asym %g norm %g dmin %g dmax %g rhs %g guess %g floating %zu\n", asym, matrix.norm(), dmin, dmax, rhs.norm(), guess.norm(), report.floating);
+    Eigen::SimplicialLDLT<SpMat> ldlt(matrix); Eigen::VectorXd d = ldlt.vectorD(); fprintf(stderr, "DEBUG ldlt min D %g max D %g\n", d.minCoeff(), d.maxCoeff());
+    for (std::size_t a = 0; a < n; ++a) if (unknown[a] >= 0 && d[unknown[a]] < 1e-6 * dmax) fprintf(stderr, "DEBUG small D particle %zu at %g %g D %g diag %g rows %zu\n", a, points[a].x, points[a].y, d[unknown[a]], matrix.coeff(unknown[a],unknown[a]), rows[a].size());
+  }
   const auto solved = std::chrono::steady_clock::now();
   report.assembly_seconds = std::chrono::duration<double>(assembled - start).count();
   report.solve_seconds = std::chrono::duration<double>(solved - assembled).count();
@@ -221,6 +231,30 @@ std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= real_count) continue;
+      const double pb = pressure[b] / (density[b] * density[b]);
+      sum += (pb + pa) * kernel.gradient(points[a] - points[b]);
+    }
+    acceleration[a] = (-mass) * sum;
+  }
+  return acceleration;
+}
+
+std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points,
+                                                 const NeighbourList& neighbours,
+                                                 std::size_t fluid_count, std::size_t real_count,
+                                                 double mass, const std::vector<double>& density,
+                                                 const std::vector<double>& pressure,
+                                                 const CubicSplineKernel& kernel) {
+  std::vector<Vec2> acceleration(fluid_count);
+  const long n = static_cast<long>(fluid_count);
+#pragma omp parallel for schedule(static)
+  for (long ia = 0; ia < n; ++ia) {
+    const std::size_t a = static_cast<std::size_t>(ia);
+    const double pa = pressure[a] / (density[a] * density[a]);
+    Vec2 sum{};
+    for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
+      const std::size_t b = neighbours.indices[k];
+      if (b >= fluid_count && b < real_count) continue;  // wall dummies: replaced by the mirrors
       const double pb = pressure[b] / (density[b] * density[b]);
       sum += (pb + pa) * kernel.gradient(points[a] - points[b]);
     }

@@ -165,7 +165,8 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
   summary.case_name = spec.name;
   summary.model = "sph";
   summary.rheology = common::rheology::to_string(rheology);
-  common::fill_deposit_metrics(spec, record.final_profile, summary);
+  common::fill_deposit_metrics(spec, record.time_series.front().front_position, record.final_profile,
+                               stop.stopped(), summary);
   summary.stopped = stop.stopped();
   summary.stop_time = stop.stop_time();
   summary.resolution = static_cast<long>(solver.positions().size());

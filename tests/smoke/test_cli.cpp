@@ -56,7 +56,7 @@ TEST(Smoke, EveryCaseFileValidates) {
     EXPECT_EQ(result.status, 0) << entry.path() << "\n" << result.output;
     ++checked;
   }
-  EXPECT_GE(checked, 17);  // Groups A (4), C (6), D (6) and the tutorials
+  EXPECT_GE(checked, 21);  // Groups A (4), B (4), C (6), D (6) and the tutorials
 }
 
 TEST(Smoke, BadInputExitsTwoNamingFileLineAndKey) {
@@ -67,8 +67,16 @@ TEST(Smoke, BadInputExitsTwoNamingFileLineAndKey) {
   std::ofstream(bad) << text;
   const Result result = run("check " + bad.string());
   EXPECT_EQ(result.status, 2) << result.output;
-  EXPECT_NE(result.output.find(bad.string() + ":"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("run.end_time"), std::string::npos) << result.output;
+  // The tutorial's [run] table opens on line 28, so the inserted misspelt key sits on line 29.
+  EXPECT_NE(result.output.find(bad.string() + ":29: unknown key 'run.end_time'"), std::string::npos)
+      << result.output;
+
+  const Result wrong_type = run("check " + tutorial + " --set column.width_m=wide");
+  EXPECT_EQ(wrong_type.status, 2) << wrong_type.output;
+  EXPECT_NE(wrong_type.output.find("--set column.width_m=wide: key 'column.width_m': expected a number > 0 [m], "
+                                   "found the string \"wide\""),
+            std::string::npos)
+      << wrong_type.output;
 
   const Result zero_cells = run("check " + tutorial + " --set savage_hutter.cells=0");
   EXPECT_EQ(zero_cells.status, 2) << zero_cells.output;

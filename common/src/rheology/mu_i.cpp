@@ -178,7 +178,7 @@ const BarkerGrayConstants& barker_gray_constants(const MuIParameters& parameters
 }  // namespace
 
 bool is_rate_dependent(const MuIParameters& parameters) {
-  return parameters.mu_2 != parameters.mu_s;
+  return parameters.mu_2 != parameters.mu_s || parameters.mu_inf_bg != 0.0;
 }
 
 double friction_coefficient(const MuIParameters& parameters, double inertial_number) {
@@ -276,9 +276,12 @@ double effective_viscosity(const MuIParameters& parameters, double shear_rate, d
                            const Regularisation& regularisation) {
   const double rate = std::abs(shear_rate);
   const double stress_pressure = std::max(pressure, 0.0);  // P_+ in tau (numerics.md §3.1)
-  const double inertial_number =
-      local_inertial_number(parameters, rate, pressure, regularisation);
-  const double mu = friction_coefficient_regularised(parameters, inertial_number, regularisation);
+  // Constant friction (mu_2 = mu_s) needs no inertial number: a Coulomb scene never evaluates one.
+  const double mu = is_rate_dependent(parameters)
+                        ? friction_coefficient_regularised(
+                              parameters, local_inertial_number(parameters, rate, pressure, regularisation),
+                              regularisation)
+                        : parameters.mu_s;
   const double yield_stress = mu * stress_pressure;
   switch (regularisation.kind) {
     case RegularisationKind::shear_rate_smoothing:
@@ -289,8 +292,10 @@ double effective_viscosity(const MuIParameters& parameters, double shear_rate, d
     case RegularisationKind::partial_barker_gray:
       // min(mu P/|gamma_dot|, eta_max) (Lagrée, Staron & Popinet 2011). Barker & Gray regularise
       // the well-posedness, not the yield singularity at |gamma_dot| = 0, so the cap bounds eta there too.
+      // At rest (|gamma_dot| = 0) the cap applies before mu is looked at: Barker & Gray's mu(0) = 0
+      // would otherwise release a column at rest as an inviscid fluid.
+      if (rate == 0.0) return stress_pressure > 0.0 ? regularisation.viscosity_max : 0.0;
       if (yield_stress == 0.0) return 0.0;
-      if (rate == 0.0) return regularisation.viscosity_max;
       return std::min(yield_stress / rate, regularisation.viscosity_max);
     case RegularisationKind::none:
       break;

@@ -280,3 +280,39 @@ TEST(MuI, ProxMuISolvesImplicitEquation) {
   }
   EXPECT_EQ(checked, 4 * 3 * 7 * 2);
 }
+
+// A Coulomb scene needs no inertial number: eta = mu_s P / sqrt(|gamma_dot|^2 + lambda^2) even when
+// d_s and rho_s are NaN. The Barker & Gray branch discriminates: forming I there would call the
+// regularised law, which has no well-posed window for mu_2 = mu_s and throws.
+TEST(MuI, CoulombEffectiveViscosityNeedsNoInertialNumber) {
+  runout::common::rheology::MuIParameters coulomb;
+  coulomb.mu_s = coulomb.mu_2 = 0.6;
+  coulomb.inertial_number_0 = 0.279;
+  coulomb.grain_diameter = std::numeric_limits<double>::quiet_NaN();
+  coulomb.grain_density = std::numeric_limits<double>::quiet_NaN();
+  runout::common::rheology::Regularisation smoothing;  // default: shear_rate_smoothing, lambda = 1e-3
+  const double eta = runout::common::rheology::effective_viscosity(coulomb, 2.0, 100.0, smoothing);
+  EXPECT_DOUBLE_EQ(eta, 0.6 * 100.0 / std::hypot(2.0, 1e-3));
+  runout::common::rheology::Regularisation barker_gray;
+  barker_gray.kind = runout::common::rheology::RegularisationKind::partial_barker_gray;
+  EXPECT_DOUBLE_EQ(runout::common::rheology::effective_viscosity(coulomb, 2.0, 100.0, barker_gray), 0.6 * 100.0 / 2.0);
+}
+
+// The viscosity cap holds at rest too: at |gamma_dot| = 0 with P > 0, eta = eta_max (Lagrée,
+// Staron & Popinet 2011 cap), also under Barker & Gray 2017 whose mu(I -> 0) -> 0.
+TEST(MuI, CappedViscosityAtRestIsTheCap) {
+  runout::common::rheology::MuIParameters barker_gray_set;  // Barker & Gray 2017 (0.342, 0.557, 0.069)
+  barker_gray_set.mu_s = 0.342;
+  barker_gray_set.mu_2 = 0.557;
+  barker_gray_set.inertial_number_0 = 0.069;
+  barker_gray_set.grain_diameter = 1e-3;
+  barker_gray_set.grain_density = 2500.0;
+  barker_gray_set.solid_fraction = 0.6;
+  runout::common::rheology::Regularisation regularisation;
+  regularisation.kind = runout::common::rheology::RegularisationKind::partial_barker_gray;
+  regularisation.viscosity_max = 1000.0;
+  EXPECT_DOUBLE_EQ(runout::common::rheology::effective_viscosity(barker_gray_set, 0.0, 100.0, regularisation), 1000.0);
+  EXPECT_DOUBLE_EQ(runout::common::rheology::effective_viscosity(barker_gray_set, 0.0, 0.0, regularisation), 0.0);
+  regularisation.kind = runout::common::rheology::RegularisationKind::viscosity_cap;
+  EXPECT_DOUBLE_EQ(runout::common::rheology::effective_viscosity(barker_gray_set, 0.0, 100.0, regularisation), 1000.0);
+}

@@ -110,7 +110,7 @@ TEST(RunoutMetrics, StopDetectorForCase) {
   spec.diagnostics.stop_kinetic_fraction = 1e-6;
   spec.column.width = 0.05;
   spec.material.bulk_density = 1000.0;
-  spec.diagnostics.stop_hold_time = 0.0;
+  spec.diagnostics.stop_hold_time = 0.1 * std::sqrt(0.1 / 9.81);  // read_case_spec's default
   // Defaults of runout_metrics.hpp / case_spec.hpp: threshold = fraction * E_0 with, on a flat
   // bed, E_0 = rho g d_i h_i^2 / 2 (the column's potential energy above the bed),
   // hold = 0.1 sqrt(h_i/g) when unset.
@@ -136,23 +136,36 @@ TEST(RunoutMetrics, DepositMetricsOnHorizontalBed) {
   spec.material.mu_i.grain_diameter = 1e-3;  // front threshold defaults to d_s
   // Triangle deposit H = 0.04 m to L = 0.5 m: front where h = d_s, s_f = L (1 - d_s/H).
   const auto profile = triangle(0.04, 0.5, 11);
-  common::RunSummary summary;
-  common::fill_deposit_metrics(spec, profile, summary);
-  const double front = 0.5 * (1.0 - 1e-3 / 0.04);
   const double gate = 0.1 / std::cos(0.0);  // d_i / cos(theta) (case_spec.hpp)
+  common::RunSummary summary;
+  common::fill_deposit_metrics(spec, gate, profile, true, summary);
+  const double front = 0.5 * (1.0 - 1e-3 / 0.04);
   EXPECT_NEAR(summary.runout, front - gate, 1e-14);
   EXPECT_NEAR(summary.final_spread, front, 1e-14);  // delta_d + d_i/cos(theta)
   EXPECT_DOUBLE_EQ(summary.final_height, 0.04);
   EXPECT_NEAR(summary.b, front * front / (0.1 * 0.04), 1e-12);  // eq. (31)
+  // delta_d is measured from the model's own initial front: a discrete initial front 1 mm past
+  // the gate takes 1 mm off the runout, not off the spread's gate term.
+  common::fill_deposit_metrics(spec, gate + 1e-3, profile, true, summary);
+  EXPECT_NEAR(summary.runout, front - gate - 1e-3, 1e-14);
+  EXPECT_NEAR(summary.final_spread, front - 1e-3, 1e-14);
+  // Not stopped: b is not a deposit property yet (NaN, null in summary.json).
+  common::fill_deposit_metrics(spec, gate, profile, false, summary);
+  EXPECT_TRUE(std::isnan(summary.b));
   // An explicit front thickness overrides d_s.
   spec.diagnostics.front_thickness = 0.02;
-  common::fill_deposit_metrics(spec, profile, summary);
+  common::fill_deposit_metrics(spec, gate, profile, true, summary);
   EXPECT_NEAR(summary.final_spread, 0.25, 1e-14);
   // A deposit ending behind the gate: runout clamps at 0, spread = the gate position.
   spec.diagnostics.front_thickness = 0.0399;
-  common::fill_deposit_metrics(spec, profile, summary);
+  common::fill_deposit_metrics(spec, gate, profile, true, summary);
   EXPECT_EQ(summary.runout, 0.0);
   EXPECT_NEAR(summary.final_spread, gate, 1e-15);
+  // A film thinner than the front layer at the wall counts as h_inf = 0, so b = infinity.
+  spec.diagnostics.front_thickness = 0.05;
+  common::fill_deposit_metrics(spec, gate, profile, true, summary);
+  EXPECT_EQ(summary.final_height, 0.0);
+  EXPECT_TRUE(std::isinf(summary.b));
 }
 
 TEST(RunoutMetrics, DepositMetricsOnSlope) {
@@ -161,10 +174,12 @@ TEST(RunoutMetrics, DepositMetricsOnSlope) {
   spec.column.width = 0.1;
   spec.diagnostics.front_thickness = 1e-3;
   const auto profile = triangle(0.02, 0.8, 9);
-  common::RunSummary summary;
-  common::fill_deposit_metrics(spec, profile, summary);
-  const double front = 0.8 * (1.0 - 1e-3 / 0.02);
   const double gate = 0.1 / std::cos(30.0 * M_PI / 180.0);  // d_i / cos(theta)
+  common::RunSummary summary;
+  common::fill_deposit_metrics(spec, gate, profile, true, summary);
+  const double front = 0.8 * (1.0 - 1e-3 / 0.02);
   EXPECT_NEAR(summary.runout, front - gate, 1e-14);
   EXPECT_NEAR(summary.final_spread, front, 1e-14);
+  // h_inf is vertical: a bed-normal thickness of 0.02 m at the wall is 0.02/cos(30 deg) tall.
+  EXPECT_NEAR(summary.final_height, 0.02 / std::cos(30.0 * M_PI / 180.0), 1e-15);
 }

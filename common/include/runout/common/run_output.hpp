@@ -27,6 +27,7 @@ struct RunMetadata {
   std::string case_toml;       // effective case text
   std::string coordinates;     // e.g. "s (along bed), n (bed normal)" or "r, z"
   std::string enabled;         // what the scene switched on (effective configuration list)
+  bool write_time_series = true;  // [run] write_time_series: time_series.csv and /time_series in run.h5
 };
 
 // Fields of one snapshot: N points in 2-D and named per-point scalars or 2-vectors.

@@ -55,7 +55,16 @@ class StopDetector {
 };
 
 // Fills runout, final_spread, final_height and b of `summary` from the final profile.
-void fill_deposit_metrics(const CaseSpec& spec, const DepthProfile& final_profile,
-                          RunSummary& summary);
+//  * delta_d = front(T) - front(0), at least 0: measured from the model's own initial front, so
+//    that the O(dx) offset between the discrete initial front and the gate does not count as
+//    runout (with front(0) at the gate this is the paper's "distance the front travelled").
+//  * d_inf = delta_d + d_i / cos(theta) (Liang & He 2014 §3).
+//  * h_inf: the vertical height of the deposit at the back wall (or on the axis), the bed-normal
+//    thickness of the first sample over cos(theta), so that it compares with the vertical h_i;
+//    a film thinner than front_thickness counts as 0.
+//  * b (eq. 31) only for a deposit: NaN (null in summary.json) when the run has not stopped, and
+//    +infinity when h_inf = 0 (the paper: b is infinite where the material never stops).
+void fill_deposit_metrics(const CaseSpec& spec, double initial_front, const DepthProfile& final_profile,
+                          bool stopped, RunSummary& summary);
 
 }  // namespace runout::common

@@ -96,4 +96,13 @@ std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
                                         const std::vector<double>& pressure,
                                         const CubicSplineKernel& kernel);
 
+// The same with the wall dummies [fluid_count, real_count) left out and the mirrors
+// (points >= real_count) in: `pressure` and `density` per point, mirrors included.
+std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points,
+                                                 const NeighbourList& neighbours,
+                                                 std::size_t fluid_count, std::size_t real_count,
+                                                 double mass, const std::vector<double>& density,
+                                                 const std::vector<double>& pressure,
+                                                 const CubicSplineKernel& kernel);
+
 }  // namespace runout::sph
