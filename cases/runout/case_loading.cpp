@@ -1,5 +1,7 @@
 #include "case_loading.hpp"
 
+#include <iostream>
+
 #include "runout/common/rheology/mu_i.hpp"
 
 namespace runout::app {
@@ -28,6 +30,13 @@ LoadedCase load_case(const std::string& path, const std::vector<std::string>& ov
     }
   }
   document.reject_unknown_keys();
+  // Snapshot times past the end (typically after --set run.end_time_s=...) are not written: say so.
+  for (const double time : loaded.spec.run.output_times) {
+    if (time > loaded.spec.run.end_time) {
+      std::cerr << "runout: note: run.output_times_s = " << time << " s lies after run.end_time_s = "
+                << loaded.spec.run.end_time << " s and will not be written\n";
+    }
+  }
   loaded.effective_toml = document.effective_text();
   return loaded;
 }

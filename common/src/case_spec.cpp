@@ -97,8 +97,7 @@ CaseSpec read_case_spec(CaseDocument& document) {
   // [run]
   const Section r = document.section("run");
   spec.run.end_time = r.required_number("end_time_s", Range::positive(), "s");
-  spec.run.output_times =
-      r.numbers("output_times_s", {}, Range::closed(0.0, spec.run.end_time), "s (within [0, end_time_s])");
+  spec.run.output_times = r.numbers("output_times_s", {}, Range::non_negative(), "s");
   for (std::size_t i = 1; i < spec.run.output_times.size(); ++i) {
     if (!(spec.run.output_times[i] > spec.run.output_times[i - 1])) {
       r.fail("output_times_s", "increasing times", "element " + std::to_string(i) + " not after the one before");

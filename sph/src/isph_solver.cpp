@@ -311,7 +311,26 @@ StepStatistics IsphSolver::step(double dt) {
       pressure_all.push_back(pm);
       density_star_all.push_back(density_star[b]);
     }
-    pressure_acc = mirrored_pressure_acceleration(points_star, list_star, nf, nr, mass_, density_star_all, pressure_all, kernel_);
+    std::vector<Tensor2> corr;
+    if (getenv("KCORR")) {
+      std::vector<double> vol(points_star.size());
+      for (std::size_t b = 0; b < vol.size(); ++b) vol[b] = mass_ / density_star_all[b];
+      corr.assign(nf, identity_tensor());
+      for (std::size_t a = 0; a < nf; ++a) {
+        Tensor2 m{};
+        for (std::size_t k = list_star.begin(a); k < list_star.end(a); ++k) {
+          const std::size_t b = list_star.indices[k];
+          if (b >= nf && b < nr) continue;
+          const Vec2 x_ba = points_star[b] - points_star[a];
+          const Vec2 g = vol[b] * kernel_.gradient(points_star[a] - points_star[b]);
+          m.xx += x_ba.x * g.x; m.xy += x_ba.x * g.y; m.yx += x_ba.y * g.x; m.yy += x_ba.y * g.y;
+        }
+        const double det = m.xx * m.yy - m.xy * m.yx;
+        if (std::abs(det) < 1e-1) continue;
+        corr[a] = {m.yy / det, -m.xy / det, -m.yx / det, m.xx / det};
+      }
+    }
+    pressure_acc = mirrored_pressure_acceleration(points_star, list_star, nf, nr, mass_, density_star_all, pressure_all, kernel_, getenv("DIFF") != nullptr, corr);
   } else
   pressure_acc = pressure_acceleration(
       points_star, list_star, nf, nr, mass_, density_star_all, pressure_all, kernel_);

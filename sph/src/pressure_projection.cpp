@@ -244,7 +244,7 @@ std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points
                                                  std::size_t fluid_count, std::size_t real_count,
                                                  double mass, const std::vector<double>& density,
                                                  const std::vector<double>& pressure,
-                                                 const CubicSplineKernel& kernel) {
+                                                 const CubicSplineKernel& kernel, bool difference, const std::vector<Tensor2>& correction) {
   std::vector<Vec2> acceleration(fluid_count);
   const long n = static_cast<long>(fluid_count);
 #pragma omp parallel for schedule(static)
@@ -255,9 +255,17 @@ std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= fluid_count && b < real_count) continue;  // wall dummies: replaced by the mirrors
+      if (difference) {
+        sum += (mass / density[b] * (pressure[b] - pressure[a])) * kernel.gradient(points[a] - points[b]);
+        continue;
+      }
       const double pb = pressure[b] / (density[b] * density[b]);
       sum += (pb + pa) * kernel.gradient(points[a] - points[b]);
     }
+    if (difference) {
+      if (!correction.empty()) sum = correction[a] * sum;
+      acceleration[a] = (-1.0 / density[a]) * sum;
+    } else
     acceleration[a] = (-mass) * sum;
   }
   return acceleration;

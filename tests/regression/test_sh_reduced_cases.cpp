@@ -82,7 +82,8 @@ std::vector<ReducedCase> reduced_cases() {
     cases.push_back({"cases/column_collapse/group_a/a0.6.toml", "group_a_a0.6", 200, 1.0, false, rheology});
     cases.push_back({"cases/column_collapse/group_a/a2.0.toml", "group_a_a2.0", 200, 1.0, false, rheology});
     cases.push_back({"cases/column_collapse/group_c/slope20.0.toml", "group_c_slope20.0", 200, 1.5, false, rheology});
-    // 40 deg > every friction angle: it never stops; truncated to 0.3 s to keep the domain short.
+    // tan 40 deg > mu_s and mu(I) reaches tan 40 deg only at I ~ 2e5 (tan 40 deg is 4e-6 below
+    // mu_2): no arrest within the run; truncated to 0.3 s to keep the domain short.
     cases.push_back({"cases/column_collapse/group_d/slope40.0.toml", "group_d_slope40.0", 200, 0.3, true, rheology});
   }
   return cases;

@@ -102,7 +102,9 @@ TEST(Collapse, MuIRunsShorterThanCoulombWithTheSameStaticFriction) {
 }
 
 TEST(Collapse, SteepSlopeKeepsFlowingAndTheDomainHoldsTheFront) {
-  // 40 deg > atan(mu_2): neither law can arrest the flow (validation.md §3.7); the automatic
+  // tan 40 deg = 0.83910 > mu_s: Coulomb accelerates; mu(I) can only settle at mu(I) = tan 40 deg,
+  // i.e. I = I_0 (tan - mu_s)/(mu_2 - tan) ~ 2e5 since tan 40 deg lies 4e-6 below mu_2 = 0.8391,
+  // so neither arrests within end_time (validation.md §3.7); the automatic
   // domain must hold the front up to end_time.
   const auto spec = column_case(0.06, 0.12, 40.0, 1.0);
   for (const auto rheology : {RheologyKind::coulomb, RheologyKind::mu_i}) {

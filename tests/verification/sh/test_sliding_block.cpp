@@ -91,9 +91,10 @@ TEST(SlidingBlock, StopsAtTheExactTimeAndStaysStopped) {
     // at n = 200). The comparison variants stop later (measured 12 dt for heun_hooks, 27 dt for
     // Lie, whose end cells creep), but they do stop.
     EXPECT_GE(run.stop_time, block.stop_time() - 1e-12) << to_string(integrator);
-    const double allowed = integrator == IntegratorKind::arkode_erk_stage_prox
-                               ? 2.0 * dt
-                               : 0.5 * block.stop_time();
+    // Comparison variants: 1.5 x their measured delay (12 dt heun_hooks, 27 dt Lie at n = 200).
+    const double allowed = integrator == IntegratorKind::arkode_erk_stage_prox ? 2.0 * dt
+                           : integrator == IntegratorKind::arkode_erk_heun_hooks ? 18.0 * dt
+                                                                                 : 40.0 * dt;
     EXPECT_LE(run.stop_time, block.stop_time() + allowed) << to_string(integrator);
     EXPECT_EQ(run.final_speed, 0.0) << to_string(integrator);
     if (integrator == IntegratorKind::arkode_erk_lie_prox) {

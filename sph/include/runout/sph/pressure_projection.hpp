@@ -103,6 +103,6 @@ std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points
                                                  std::size_t fluid_count, std::size_t real_count,
                                                  double mass, const std::vector<double>& density,
                                                  const std::vector<double>& pressure,
-                                                 const CubicSplineKernel& kernel);
+                                                 const CubicSplineKernel& kernel, bool difference, const std::vector<Tensor2>& correction);
 
 }  // namespace runout::sph
