@@ -7,7 +7,6 @@
 #include <cmath>
 #include <map>
 #include <sstream>
-#include <cstdlib>
 
 #include "runout/common/run_control.hpp"
 #include "runout/sph/density.hpp"
@@ -265,6 +264,24 @@ StepStatistics IsphSolver::step(double dt) {
     ppe.previous_density = &density_;
     ppe.relaxation = options_.ppe_mixed_relaxation;
   }
+  std::vector<double> divergence;
+  if (source_ == PpeSourceKind::divergence_free) {
+    // div(v*)_a = (1/rho_a) sum_b m (v*_b - v*_a) . grad_a W_ab over fluid and wall dummies (v = 0).
+    divergence.assign(nf, 0.0);
+#pragma omp parallel for schedule(static)
+    for (long ia = 0; ia < nl; ++ia) {
+      const std::size_t a = static_cast<std::size_t>(ia);
+      double sum = 0.0;
+      for (std::size_t k = list_star.begin(a); k < list_star.end(a); ++k) {
+        const std::size_t b = list_star.indices[k];
+        if (b >= nr) continue;
+        const Vec2 vb = b < nf ? velocity_star[b] : Vec2{};
+        sum += dot(vb - velocity_star[a], kernel_.gradient(points_star[a] - points_star[b]));
+      }
+      divergence[a] = mass_ * sum / density_star[a];
+    }
+    ppe.velocity_divergence = &divergence;
+  }
   ppe.free_surface = &free_surface_;
   ppe.kernel = &kernel_;
   ppe.epsilon2 = options_.regularising_length2 * h * h;
@@ -303,37 +320,28 @@ StepStatistics IsphSolver::step(double dt) {
   std::vector<double> density_star_all(density_star);
   density_star_all.resize(nr, reference_density_);
   std::vector<Vec2> pressure_acc;
-  if (getenv("MIRRORCORR")) {
+  if (options_.pressure_gradient == PressureGradientKind::mirrored_difference) {
+    // Mirrors carry the values the PPE's Neumann condition assumed (pressure_projection.hpp).
     for (std::size_t k = 0; k < mirrors.parent.size(); ++k) {
       const std::size_t b = mirrors.parent[k];
-      double pm = pressure_[b];
-      if (ppe.hydrostatic_mirrors) pm += reference_density_ * dot(scene_.gravity, mirrors.position[k] - position_star[b]);
-      pressure_all.push_back(pm);
+      double mirror_pressure = pressure_[b];
+      if (ppe.hydrostatic_mirrors)
+        mirror_pressure +=
+            reference_density_ * dot(scene_.gravity, mirrors.position[k] - position_star[b]);
+      pressure_all.push_back(mirror_pressure);
       density_star_all.push_back(density_star[b]);
     }
-    std::vector<Tensor2> corr;
-    if (getenv("KCORR")) {
-      std::vector<double> vol(points_star.size());
-      for (std::size_t b = 0; b < vol.size(); ++b) vol[b] = mass_ / density_star_all[b];
-      corr.assign(nf, identity_tensor());
-      for (std::size_t a = 0; a < nf; ++a) {
-        Tensor2 m{};
-        for (std::size_t k = list_star.begin(a); k < list_star.end(a); ++k) {
-          const std::size_t b = list_star.indices[k];
-          if (b >= nf && b < nr) continue;
-          const Vec2 x_ba = points_star[b] - points_star[a];
-          const Vec2 g = vol[b] * kernel_.gradient(points_star[a] - points_star[b]);
-          m.xx += x_ba.x * g.x; m.xy += x_ba.x * g.y; m.yx += x_ba.y * g.x; m.yy += x_ba.y * g.y;
-        }
-        const double det = m.xx * m.yy - m.xy * m.yx;
-        if (std::abs(det) < 1e-1) continue;
-        corr[a] = {m.yy / det, -m.xy / det, -m.yx / det, m.xx / det};
-      }
-    }
-    pressure_acc = mirrored_pressure_acceleration(points_star, list_star, nf, nr, mass_, density_star_all, pressure_all, kernel_, getenv("DIFF") != nullptr, corr);
-  } else
-  pressure_acc = pressure_acceleration(
-      points_star, list_star, nf, nr, mass_, density_star_all, pressure_all, kernel_);
+    std::vector<double> volume_all(points_star.size());
+    for (std::size_t b = 0; b < volume_all.size(); ++b) volume_all[b] = mass_ / density_star_all[b];
+    const std::vector<Tensor2> gradient_correction =
+        mirrored_gradient_correction(points_star, list_star, nf, nr, volume_all, kernel_);
+    pressure_acc = mirrored_pressure_acceleration(points_star, list_star, nf, nr, mass_,
+                                                  density_star_all, pressure_all,
+                                                  gradient_correction, kernel_);
+  } else {
+    pressure_acc = pressure_acceleration(points_star, list_star, nf, nr, mass_, density_star_all,
+                                         pressure_all, kernel_);
+  }
   std::vector<Vec2> velocity_new(nf);
   for (std::size_t a = 0; a < nf; ++a) velocity_new[a] = velocity_star[a] + dt * pressure_acc[a];
   timers_.corrector += seconds_since(start);

@@ -19,11 +19,16 @@ std::string to_string(PpeSourceKind kind) {
     case PpeSourceKind::density_invariant: return "density_invariant";
     case PpeSourceKind::mixed: return "mixed";
     case PpeSourceKind::compression_only: return "compression_only";
+    case PpeSourceKind::divergence_free: return "divergence_free";
   }
   return "unknown";
 }
 std::string to_string(WallNeumannKind kind) {
   return kind == WallNeumannKind::hydrostatic ? "hydrostatic" : "zero";
+}
+
+std::string to_string(PressureGradientKind kind) {
+  return kind == PressureGradientKind::symmetric ? "symmetric" : "mirrored_difference";
 }
 
 SphOptions read_options(common::CaseDocument& document) {
@@ -35,15 +40,21 @@ SphOptions read_options(common::CaseDocument& document) {
   o.ppe_rtol = s.number("ppe_rtol", o.ppe_rtol, Range{0.0, 1e-2, false, true}, "-");
   o.ppe_max_iterations = s.integer("ppe_max_iterations", o.ppe_max_iterations, 1, 100000000);
   const std::string source = s.choice("ppe_source", to_string(o.ppe_source),
-                                      {"auto", "density_invariant", "mixed", "compression_only"});
+                                      {"auto", "density_invariant", "mixed", "compression_only",
+                                       "divergence_free"});
   o.ppe_source = source == "mixed"               ? PpeSourceKind::mixed
                  : source == "compression_only"  ? PpeSourceKind::compression_only
+                 : source == "divergence_free"   ? PpeSourceKind::divergence_free
                  : source == "density_invariant" ? PpeSourceKind::density_invariant
                                                  : PpeSourceKind::automatic;
   o.ppe_mixed_relaxation =
       s.number("ppe_mixed_relaxation", o.ppe_mixed_relaxation, Range{0.0, 1.0, false, true}, "-");
   const std::string neumann = s.choice("wall_neumann", "hydrostatic", {"hydrostatic", "zero"});
   o.wall_neumann = neumann == "zero" ? WallNeumannKind::zero : WallNeumannKind::hydrostatic;
+  const std::string gradient_form =
+      s.choice("pressure_gradient", "symmetric", {"symmetric", "mirrored_difference"});
+  o.pressure_gradient = gradient_form == "mirrored_difference" ? PressureGradientKind::mirrored_difference
+                                                               : PressureGradientKind::symmetric;
   o.viscous_rtol = s.number("viscous_rtol", o.viscous_rtol, Range{0.0, 1e-2, false, true}, "-");
   o.cfl = s.number("cfl", o.cfl, Range{0.0, 0.5, false, true}, "-");
   o.force_factor = s.number("force_factor", o.force_factor, Range{0.0, 1.0, false, true}, "-");
@@ -74,6 +85,7 @@ SphOptions read_options(common::CaseDocument& document) {
   o.viscosity_ratio_cap =
       s.number("viscosity_ratio_cap", o.viscosity_ratio_cap, Range::positive(), "-");
   o.max_steps = s.integer("max_steps", o.max_steps, 1, 1000000000L);
+  o.end_when_stopped = s.boolean("end_when_stopped", o.end_when_stopped);
   o.profile_bin = s.number("profile_bin_m", o.profile_bin, Range::non_negative(), "m");
   return o;
 }

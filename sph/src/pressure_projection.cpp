@@ -8,8 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <Eigen/SparseCholesky>
 
 namespace runout::sph {
 
@@ -105,7 +103,9 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
     // Compression only: a kernel-sum deficit (near the free surface, a dilating granular layer)
     // does not pull particles together.
     const double excess = in.compression_only ? std::min(0.0, target - rho[a]) : target - rho[a];
-    rhs[row_index] = -excess / (in.reference_density * dt2) - mirror_source;
+    rhs[row_index] = in.velocity_divergence
+                         ? -(*in.velocity_divergence)[a] / in.dt - mirror_source
+                         : -excess / (in.reference_density * dt2) - mirror_source;
     guess[row_index] = pressure[a];
   }
   // A cluster of unknowns with no path to a p = 0 particle (e.g. a few particles squeezed against
@@ -173,14 +173,6 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
   report.iterations = cg.iterations();
   report.error = cg.error();
   report.success = cg.info() == Eigen::Success;
-  if (!report.success) {  // DEBUG
-    SpMat t = matrix.transpose();
-    double asym = (SpMat(matrix - t)).norm();
-    double dmin = 1e300, dmax = 0; for (long i = 0; i < unknowns; ++i) { dmin = std::min(dmin, matrix.coeff(i,i)); dmax = std::max(dmax, matrix.coeff(i,i)); }
-    fprintf(stderr, "DEBUG asym %g norm %g dmin %g dmax %g rhs %g guess %g floating %zu\n", asym, matrix.norm(), dmin, dmax, rhs.norm(), guess.norm(), report.floating);
-    Eigen::SimplicialLDLT<SpMat> ldlt(matrix); Eigen::VectorXd d = ldlt.vectorD(); fprintf(stderr, "DEBUG ldlt min D %g max D %g\n", d.minCoeff(), d.maxCoeff());
-    for (std::size_t a = 0; a < n; ++a) if (unknown[a] >= 0 && d[unknown[a]] < 1e-6 * dmax) fprintf(stderr, "DEBUG small D particle %zu at %g %g D %g diag %g rows %zu\n", a, points[a].x, points[a].y, d[unknown[a]], matrix.coeff(unknown[a],unknown[a]), rows[a].size());
-  }
   const auto solved = std::chrono::steady_clock::now();
   report.assembly_seconds = std::chrono::duration<double>(assembled - start).count();
   report.solve_seconds = std::chrono::duration<double>(solved - assembled).count();
@@ -239,34 +231,53 @@ std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
   return acceleration;
 }
 
+std::vector<Tensor2> mirrored_gradient_correction(const std::vector<Vec2>& points,
+                                                  const NeighbourList& neighbours,
+                                                  std::size_t fluid_count, std::size_t real_count,
+                                                  const std::vector<double>& volume,
+                                                  const CubicSplineKernel& kernel) {
+  std::vector<Tensor2> correction(fluid_count, identity_tensor());
+  const long n = static_cast<long>(fluid_count);
+#pragma omp parallel for schedule(static)
+  for (long ia = 0; ia < n; ++ia) {
+    const std::size_t a = static_cast<std::size_t>(ia);
+    Tensor2 m{};
+    for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
+      const std::size_t b = neighbours.indices[k];
+      if (b >= fluid_count && b < real_count) continue;  // dummies: replaced by the mirrors
+      const Vec2 x_ba = points[b] - points[a];
+      const Vec2 g = volume[b] * kernel.gradient(points[a] - points[b]);
+      m.xx += x_ba.x * g.x; m.xy += x_ba.x * g.y;
+      m.yx += x_ba.y * g.x; m.yy += x_ba.y * g.y;
+    }
+    const double det = m.xx * m.yy - m.xy * m.yx;
+    // Near-singular (a particle with a one-sided or line-like neighbourhood, det -> 0 against 1
+    // inside): keep the plain gradient.
+    if (std::abs(det) < 0.1) continue;
+    correction[a] = {m.yy / det, -m.xy / det, -m.yx / det, m.xx / det};
+  }
+  return correction;
+}
+
 std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points,
                                                  const NeighbourList& neighbours,
                                                  std::size_t fluid_count, std::size_t real_count,
                                                  double mass, const std::vector<double>& density,
                                                  const std::vector<double>& pressure,
-                                                 const CubicSplineKernel& kernel, bool difference, const std::vector<Tensor2>& correction) {
+                                                 const std::vector<Tensor2>& correction,
+                                                 const CubicSplineKernel& kernel) {
   std::vector<Vec2> acceleration(fluid_count);
   const long n = static_cast<long>(fluid_count);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
-    const double pa = pressure[a] / (density[a] * density[a]);
     Vec2 sum{};
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
-      if (b >= fluid_count && b < real_count) continue;  // wall dummies: replaced by the mirrors
-      if (difference) {
-        sum += (mass / density[b] * (pressure[b] - pressure[a])) * kernel.gradient(points[a] - points[b]);
-        continue;
-      }
-      const double pb = pressure[b] / (density[b] * density[b]);
-      sum += (pb + pa) * kernel.gradient(points[a] - points[b]);
+      if (b >= fluid_count && b < real_count) continue;  // dummies: replaced by the mirrors
+      sum += (mass / density[b] * (pressure[b] - pressure[a])) * kernel.gradient(points[a] - points[b]);
     }
-    if (difference) {
-      if (!correction.empty()) sum = correction[a] * sum;
-      acceleration[a] = (-1.0 / density[a]) * sum;
-    } else
-    acceleration[a] = (-mass) * sum;
+    acceleration[a] = (-1.0 / density[a]) * (correction[a] * sum);
   }
   return acceleration;
 }

@@ -59,7 +59,11 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
       << to_string(options.stress_gradient) << "\n"
       << "sph: PPE eq. (18), source " << to_string(resolved_source(options.ppe_source, rheology))
       << ", CG + Jacobi, rtol " << options.ppe_rtol << ", mirrored walls (Neumann "
-      << to_string(options.wall_neumann) << "), Adami wall pressure in eq. (15)\n"
+      << to_string(options.wall_neumann) << "), pressure gradient "
+      << to_string(options.pressure_gradient)
+      << (options.pressure_gradient == PressureGradientKind::symmetric ? " (Adami wall pressure)"
+                                                                      : " (PPE mirrors)")
+      << "\n"
       << "sph: surface pressure in the rheology " << options.surface_pressure_layers
       << " layers, shifting " << (options.shifting ? "lind2012" : "off") << "\n"
       << "sph: free surface two-step (eqs. 24-27 corrected), c_1 = "
@@ -121,6 +125,7 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
   double last_row = 0.0;
   long ppe_steps = 0;
   double max_ppe_error = 0.0;
+  bool has_moved = false;
   while (solver.time() < end * (1.0 - 1e-12)) {
     if (solver.steps() >= options.max_steps)
       throw common::SimulationError("sph: max_steps = " + std::to_string(options.max_steps) +
@@ -141,6 +146,7 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
         output_now) {
       const Energies e = add_row();
       stop.update(t, e.kinetic);
+      if (e.kinetic > stop.threshold()) has_moved = true;
       last_row = t;
     }
     if (output_now) {
@@ -148,6 +154,8 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
       ++next_output;
     }
     progress.update(t, solver.steps(), dt);
+    // Only a stop after motion ends the run (a column starts below the threshold, at rest).
+    if (options.end_when_stopped && has_moved && stop.stopped()) break;  // last row added below
     if (solver.front_left_channel()) {
       if (!control.quiet)
         std::cerr << "sph: the front reached the end of the channel (" << length

@@ -117,4 +117,26 @@ TEST(Smoke, SceneWritesOnlyWhatItAsksFor) {
   EXPECT_TRUE(fs::exists(out / "sh-coulomb" / "time_series.csv"));
 }
 
+TEST(Smoke, QuickIsphRunOfTheDefaultCaseWritesParticleSnapshots) {
+  const fs::path out = fresh_directory("sph_run");
+  const std::string default_case = (source / "cases/column_collapse/group_a/a0.6.toml").string();
+  // 4 mm spacing (about 260 particles) for 0.02 s: a few hundred steps.
+  const Result result = run("run " + default_case + " --model sph --rheology both --quiet --out " + out.string() +
+                            " --set sph.spacing_m=0.004 --set run.end_time_s=0.02 --set run.output_times_s=[0.01]");
+  ASSERT_EQ(result.status, 0) << result.output;
+  for (const std::string run_name : {"sph-coulomb", "sph-mu_i"}) {
+    int snapshots = 0;
+    for (const auto& entry : fs::directory_iterator(out / run_name)) {
+      if (entry.path().filename().string().rfind("snapshot_", 0) == 0) ++snapshots;
+    }
+    EXPECT_GE(snapshots, 1) << run_name;  // the asked-for t = 0.01 s
+    const std::string xmf = read_file(out / run_name / "run.xmf");
+    EXPECT_NE(xmf.find("Polyvertex"), std::string::npos) << run_name;
+    EXPECT_TRUE(fs::exists(out / run_name / "time_series.csv")) << run_name;
+  }
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_NE(summary.find("\"model\": \"sph\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"resolution_unit\": \"particles\""), std::string::npos) << summary;
+}
+
 }  // namespace

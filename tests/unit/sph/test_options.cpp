@@ -22,7 +22,21 @@ TEST(SphOptions, ReadsKeysAndDefaults) {
   EXPECT_TRUE(o.shifting);
   EXPECT_EQ(o.h_over_dx, 1.3);  // documented default (numerics.md §1.3)
   EXPECT_EQ(o.wall_neumann, WallNeumannKind::hydrostatic);
+  EXPECT_EQ(o.pressure_gradient, PressureGradientKind::symmetric);
+  EXPECT_TRUE(o.end_when_stopped);
   document.reject_unknown_keys();  // every key above was read
+}
+
+TEST(SphOptions, ReadsWaterKeys) {
+  auto document = CaseDocument::from_string(
+      "[sph]\nspacing_m = 2e-3\nppe_source = \"divergence_free\"\n"
+      "pressure_gradient = \"mirrored_difference\"\nend_when_stopped = false\n",
+      "water.toml");
+  const SphOptions o = read_options(document);
+  EXPECT_EQ(o.ppe_source, PpeSourceKind::divergence_free);
+  EXPECT_EQ(o.pressure_gradient, PressureGradientKind::mirrored_difference);
+  EXPECT_FALSE(o.end_when_stopped);
+  document.reject_unknown_keys();
 }
 
 TEST(SphOptions, RejectsMissingSpacingBadChoiceAndThinWalls) {

@@ -70,7 +70,9 @@ class FrictionProx {
 
   const BasalFriction& friction() const { return friction_; }
   long inertial_number_evaluations() const { return inertial_number_evaluations_; }
-  long stops() const { return stops_; }  // prox calls that brought a moving cell to rest
+  // Stage prox calls that returned q = 0 for a wet cell (static cells held at rest included; not
+  // a count of moving cells brought to rest).
+  long stops() const { return stops_; }
 
  private:
   BasalFriction friction_;

@@ -22,7 +22,8 @@ enum class PpeSourceKind {
   automatic,          // compression_only for the granular laws, density_invariant for newtonian (default)
   density_invariant,  // (rho_0 - rho*)/(rho_0 dt^2), Liang & He 2014 eq. (18), Shao & Lo 2003 (default)
   mixed,              // (rho^n - rho*)/(rho_0 dt^2) + alpha (rho_0 - rho^n)/(rho_0 dt^2), after Asai et al. 2012
-  compression_only    // min(0, rho_0 - rho*)/(rho_0 dt^2): no suction from kernel-sum deficits
+  compression_only,   // min(0, rho_0 - rho*)/(rho_0 dt^2): no suction from kernel-sum deficits
+  divergence_free     // div(v*)/dt, Cummins & Rudman 1999, Lind et al. 2012 (use with shifting)
 };
 enum class WallNeumannKind {
   hydrostatic,  // mirrors carry p_b + rho_0 g.(x_mirror - x_b): dp/dn = rho_0 g.n, consistent with the
@@ -30,10 +31,16 @@ enum class WallNeumannKind {
   zero          // mirrors carry p_b: dp/dn = 0 (Cummins & Rudman 1999, the paper)
 };
 
+enum class PressureGradientKind {
+  symmetric,           // eq. (15), symmetric form, wall dummies with the Adami pressure (default)
+  mirrored_difference  // corrected difference form over fluid and PPE mirrors (pressure_projection.hpp)
+};
+
 std::string to_string(PredictorKind kind);        // "semi_implicit" | "explicit"
 std::string to_string(StressGradientKind kind);   // "symmetric" | "khayyer"
 std::string to_string(PpeSourceKind kind);        // "density_invariant" | "mixed"
 std::string to_string(WallNeumannKind kind);      // "hydrostatic" | "zero"
+std::string to_string(PressureGradientKind kind); // "symmetric" | "mirrored_difference"
 
 struct SphOptions {
   double spacing = 1e-3;    // dx [m], initial lattice spacing (key: spacing_m, required)
@@ -43,6 +50,7 @@ struct SphOptions {
   PpeSourceKind ppe_source = PpeSourceKind::automatic;  // key: ppe_source
   double ppe_mixed_relaxation = 0.1;  // alpha of the mixed source, (0, 1] (key: ppe_mixed_relaxation)
   WallNeumannKind wall_neumann = WallNeumannKind::hydrostatic;   // key: wall_neumann
+  PressureGradientKind pressure_gradient = PressureGradientKind::symmetric;  // key: pressure_gradient
   double viscous_rtol = 1e-8;       // relative residual of the viscous CG solve (key: viscous_rtol)
   double cfl = 0.1;                 // C_u of dt = C_u h / U_max (key: cfl, (0, 0.5])
   double force_factor = 0.25;       // C_f of dt = C_f sqrt(h/|a|_max) (key: force_factor)
@@ -66,6 +74,9 @@ struct SphOptions {
   // conditioning of the implicit viscous solve stays bounded (key: viscosity_ratio_cap).
   double viscosity_ratio_cap = 1e6;
   long max_steps = 5000000;         // guard against a collapsing time step (key: max_steps)
+  // End the run once the stop detector (runout_metrics.hpp, the one the summary reports) has
+  // established the stop, as the depth-averaged model does (key: end_when_stopped).
+  bool end_when_stopped = true;
   double profile_bin = 0.0;         // [m] bin width of the thickness profile, 0: dx (key: profile_bin_m)
 };
 

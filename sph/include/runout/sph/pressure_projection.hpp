@@ -67,6 +67,9 @@ struct PpeInput {
   bool hydrostatic_mirrors = false;
   // Source min(0, target - rho*): only compression drives the pressure.
   bool compression_only = false;
+  // Divergence-free source (Cummins & Rudman 1999; Lind et al. 2012, JCP 231): given, the PPE
+  // right-hand side is div(v*)_a / dt (per fluid particle, [1/s]) instead of the density error.
+  const std::vector<double>* velocity_divergence = nullptr;
   Vec2 gravity{};
   const std::vector<char>* free_surface = nullptr;
   const CubicSplineKernel* kernel = nullptr;
@@ -96,13 +99,28 @@ std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
                                         const std::vector<double>& pressure,
                                         const CubicSplineKernel& kernel);
 
-// The same with the wall dummies [fluid_count, real_count) left out and the mirrors
-// (points >= real_count) in: `pressure` and `density` per point, mirrors included.
+// Variant "mirrored_difference" of eq. (15) (SphOptions::pressure_gradient): the difference form
+//   (grad p)_a = L_a sum_b V_b (p_b - p_a) grad_a W_ab
+// (Lind et al. 2012, JCP 231, who use it with a kernel-gradient correction; L_a of Bonet & Lok 1999
+// over the same neighbours), summed over fluid particles and the PPE mirrors (pressure
+// p_parent [+ rho_0 g.(x_mirror - x_parent)], the values the PPE's Neumann condition assumed),
+// the wall dummies left out. It vanishes for uniform p, unlike the symmetric form, whose
+// p_a sum_b grad W term pushes particles next to a p = 0 surface twice as hard as the PPE
+// Laplacian predicts (a projection then over-corrects; measured: a water column blows up within
+// 6 steps at the back-wall corner with the symmetric form and Adami walls).
+// `pressure`, `density`, `volume`: per point, mirrors included.
+std::vector<Tensor2> mirrored_gradient_correction(const std::vector<Vec2>& points,
+                                                  const NeighbourList& neighbours,
+                                                  std::size_t fluid_count, std::size_t real_count,
+                                                  const std::vector<double>& volume,
+                                                  const CubicSplineKernel& kernel);
+
 std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points,
                                                  const NeighbourList& neighbours,
                                                  std::size_t fluid_count, std::size_t real_count,
                                                  double mass, const std::vector<double>& density,
                                                  const std::vector<double>& pressure,
-                                                 const CubicSplineKernel& kernel, bool difference, const std::vector<Tensor2>& correction);
+                                                 const std::vector<Tensor2>& correction,
+                                                 const CubicSplineKernel& kernel);
 
 }  // namespace runout::sph

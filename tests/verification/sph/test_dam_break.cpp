@@ -1,0 +1,91 @@
+// Water dam break (validation.md §4.2; numerics.md §1.10): a column of inviscid water, width a
+// and height H = 2a (Martin & Moyce 1952's n^2 = H/a = 2), against a back wall on a long
+// horizontal bed, released at rest. Coarse (800 particles) and short (t sqrt(g/H) = 2.5).
+//
+// Numerics of the water runs (all SphOptions, none the default): the mixed PPE source, the
+// mirrored difference form of the pressure gradient, Lind et al. 2012 shifting, a PPE row for every
+// particle denser than rho_0, C_u = 0.25. Measured with the defaults (density-invariant source,
+// symmetric gradient with Adami walls): the pressure at the back-wall corner grows tenfold per
+// step and the run fails within 10 steps; with the mirrored gradient and the density-invariant
+// source it fails at t sqrt(g/H) ~ 0.5 (front tip), with the mixed source and the symmetric
+// gradient at ~1.
+//
+// Asserted:
+//  - the run completes (no instability), and E_m stays within 5 % of E_m(0) (inviscid: E_m is
+//    conserved by the equations; a failing run multiplies it within a few steps);
+//  - the mean front speed over t sqrt(g/H) in [1.5, 2.5] lies between the slower of the two
+//    n^2 = 2 experiments of Martin & Moyce 1952 (Phil. Trans. R. Soc. A 244, Fig. 3, a = 1.125 in:
+//    dZ/dT = 1.26 between T = 2.95 and 5.32, Z = x/a, T = t sqrt(2g/a), i.e. 1.26 sqrt(g H)) and
+//    Ritter's ideal 2 sqrt(g H), which a real front does not reach (the larger experiment,
+//    a = 2.25 in, gives 1.57 sqrt(g H) between T = 2.55 and 5.09). Data as digitised in
+//    pysph/examples/db_exp_data.py (Fig. 3 of Martin & Moyce).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "runout/sph/diagnostics.hpp"
+#include "runout/sph/isph_solver.hpp"
+#include "verification/sph/test_scenes.hpp"
+
+using namespace runout::sph;
+namespace rh = runout::common::rheology;
+
+TEST(DamBreak, WaterFrontSpeedBetweenMartinMoyceAndRitter) {
+  const double width = 0.05, height = 0.1, dx = 2.5e-3, g = 9.81;  // a, H [m]
+  const double bed_length = 1.0;                                    // [m]
+  Scene scene;
+  scene.spacing = dx;
+  scene.bulk_density = 1000.0;
+  scene.gravity = {0.0, -g};
+  scene.height_scale = height;
+  add_lattice_block(scene.fluid, 0.0, width, 0.0, height, dx);
+  scene.planes.has_bed = true;
+  scene.planes.has_left = true;
+  scene.planes.left_x = 0.0;
+  scene.planes.bed_x_max = bed_length;
+  add_walls(scene, 3, 1.5 * height);
+  scene.x_min = -0.1;
+  scene.x_max = bed_length + 0.1;
+  scene.y_min = -3.0 * dx;
+  scene.y_max = 2.0;
+
+  SphOptions options;
+  options.spacing = dx;
+  options.ppe_source = PpeSourceKind::mixed;
+  options.pressure_gradient = PressureGradientKind::mirrored_difference;
+  options.shifting = true;
+  options.free_surface_max_compression = 1e-9;
+  options.cfl = 0.25;
+  IsphSolver solver(scene, scenes::water(0.0), rh::RheologyKind::newtonian, options);
+  solver.set_hydrostatic_pressure();
+
+  const double time_scale = std::sqrt(height / g);  // T = t / time_scale
+  const double window_start = 1.5 * time_scale, window_end = 2.5 * time_scale;
+  auto mechanical = [&]() {
+    const Energies e = energies(solver.positions(), solver.velocities(), solver.particle_mass(), g, 0.0);
+    return e.kinetic + e.potential;
+  };
+  const double initial_energy = mechanical();
+  double largest_energy = initial_energy, front_start = 0.0, front_end = 0.0;
+  while (solver.time() < window_end * (1.0 - 1e-12)) {
+    double dt = solver.stable_time_step();
+    const double target = solver.time() < window_start ? window_start : window_end;
+    dt = std::min(dt, target - solver.time());
+    ASSERT_NO_THROW(solver.step(dt)) << "t = " << solver.time() << " s";
+    largest_energy = std::max(largest_energy, mechanical());
+    if (std::abs(solver.time() - window_start) < 1e-12)
+      front_start = particle_front(solver.positions(), solver.kernel().smoothing_length());
+  }
+  front_end = particle_front(solver.positions(), solver.kernel().smoothing_length());
+  const double speed = (front_end - front_start) / (window_end - window_start) / std::sqrt(g * height);
+  std::printf("dam break: %zu particles, %ld steps, front x/H %.3f at T = 1.5, %.3f at T = 2.5, "
+              "speed %.3f sqrt(gH), max E_m/E_m(0) - 1 = %.3g, wall contacts %ld\n",
+              solver.positions().size(), solver.steps(), front_start / height, front_end / height,
+              speed, largest_energy / initial_energy - 1.0, solver.wall_contacts());
+  EXPECT_LT(largest_energy, 1.05 * initial_energy);
+  EXPECT_GT(speed, 1.26);  // Martin & Moyce 1952, a = 1.125 in (see the header)
+  EXPECT_LT(speed, 2.0);   // Ritter 1892
+}
