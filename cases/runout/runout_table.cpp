@@ -56,7 +56,9 @@ void print_runout_table(std::ostream& out, const common::CaseSpec& spec,
   } else {
     out << "  experiment: no published scaling law for this geometry in the validation notes\n";
   }
-  out << "  moving: not stopped by end_time_s, so delta_d, d_inf and h_inf are values at end_time_s\n";
+  bool any_moving = false;
+  for (const auto& run : runs) any_moving = any_moving || !run.stopped;
+  if (any_moving) out << "  moving: not stopped by end_time_s, so delta_d, d_inf and h_inf are values at end_time_s\n";
   out << "  delta_d: front travel beyond the gate along the bed; front = farthest point covered by a layer "
          "of thickness >= "
       << format("%.3g", spec.diagnostics.front_thickness) << " m\n";

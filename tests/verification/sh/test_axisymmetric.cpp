@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "problems/paper_material.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -224,15 +226,7 @@ common::CaseSpec group_b_case(double height) {
   spec.geometry = common::Geometry::axisymmetric;
   spec.column.width = 0.048;  // r_i, Liang & He 2014 Table 1 group B
   spec.column.height = height;
-  auto& m = spec.material;
-  m.bulk_density = 1590.0;
-  m.mu_i.grain_density = 2650.0;
-  m.mu_i.grain_diameter = 1e-3;
-  m.mu_i.solid_fraction = 1590.0 / 2650.0;
-  m.mu_i.mu_s = 0.6009;
-  m.mu_i.mu_2 = 0.8391;
-  m.mu_i.inertial_number_0 = 0.279;
-  m.bed_friction_deg = 31.0;
+  spec.material = problems::paper_material();
   spec.run.end_time = 1.0;
   spec.run.time_series_interval = 0.0;
   spec.diagnostics.front_thickness = 1e-3;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "problems/paper_material.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -25,15 +27,7 @@ common::CaseSpec column_case(double width, double height, double slope_deg, doub
   spec.slope_deg = slope_deg;
   spec.column.width = width;
   spec.column.height = height;
-  auto& m = spec.material;
-  m.bulk_density = 1590.0;
-  m.mu_i.grain_density = 2650.0;
-  m.mu_i.grain_diameter = 1e-3;
-  m.mu_i.solid_fraction = 1590.0 / 2650.0;
-  m.mu_i.mu_s = 0.6009;
-  m.mu_i.mu_2 = 0.8391;
-  m.mu_i.inertial_number_0 = 0.279;
-  m.bed_friction_deg = 31.0;
+  spec.material = problems::paper_material();
   spec.run.end_time = end_time;
   spec.run.time_series_interval = 0.0;
   spec.diagnostics.front_thickness = 1e-3;
