@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 #include "case_loading.hpp"
@@ -14,6 +15,7 @@
 #include "model_runner.hpp"
 #include "runout/common/case_document.hpp"
 #include "runout/common/rheology/mu_i.hpp"
+#include "runout/common/profile_resampling.hpp"
 #include "runout/common/run_output.hpp"
 #include "runout_table.hpp"
 #include "wellposedness_report.hpp"
@@ -52,6 +54,44 @@ class StagedDirectory {
   bool committed_ = false;
 };
 
+// The final deposits of all runs on the first depth-averaged run's cells (GSL linear
+// interpolation), written to OUT/deposits.csv, and for each rheology run by both models the
+// relative L1 difference of the two deposits.
+void compare_deposits(std::ostream& out, const fs::path& directory, const std::vector<common::RunSummary>& runs,
+                      const std::vector<common::DepthProfile>& deposits) {
+  std::size_t grid = runs.size();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].model == "savage_hutter") { grid = i; break; }
+  }
+  if (grid == runs.size() || runs.size() < 2) return;
+  const std::vector<double>& positions = deposits[grid].position;
+  std::vector<std::vector<double>> columns;
+  for (const auto& deposit : deposits) columns.push_back(common::resample_profile(deposit, positions));
+  std::ostringstream csv;
+  csv << "s_m";
+  for (const auto& run : runs) csv << "," << run.model << "_" << run.rheology << "_thickness_m";
+  csv << "\n";
+  csv.precision(10);
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    csv << positions[k];
+    for (const auto& column : columns) csv << "," << column[k];
+    csv << "\n";
+  }
+  const fs::path path = directory / "deposits.csv";
+  const fs::path tmp = path.string() + ".tmp";
+  { std::ofstream file(tmp); file << csv.str(); }
+  fs::rename(tmp, path);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    for (std::size_t j = 0; j < runs.size(); ++j) {
+      if (runs[i].model == "savage_hutter" && runs[j].model == "sph" && runs[i].rheology == runs[j].rheology) {
+        out << "  deposit difference sph vs savage_hutter (" << runs[i].rheology
+            << "): " << common::relative_profile_difference(deposits[i], deposits[j])
+            << " (L1 of |h_sph - h_sh| over the covered bed; profiles in " << path.string() << ")\n";
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int run_command(const CommonOptions& options) {
@@ -83,6 +123,7 @@ int run_command(const CommonOptions& options) {
   // 3. Run each model with each rheology.
   fs::create_directories(out);
   std::vector<common::RunSummary> summaries;
+  std::vector<common::DepthProfile> deposits;  // final profiles, in the order of summaries
   int status = 0;
   for (const auto model : models) {
     for (const auto rheology : rheologies) {
@@ -107,6 +148,7 @@ int run_command(const CommonOptions& options) {
         }
         staged.commit();
         summaries.push_back(record.summary);
+        deposits.push_back(record.final_profile);
       } catch (const common::SimulationError& error) {
         std::cerr << "runout: " << name << " went unstable: " << error.what() << "\n";
         status = 3;
@@ -116,6 +158,7 @@ int run_command(const CommonOptions& options) {
 
   // 4. Runout table and summary.json.
   print_runout_table(std::cout, loaded.spec, summaries);
+  compare_deposits(std::cout, out, summaries, deposits);
   common::write_summary_json((out / "summary.json").string(), summaries);
   std::cout << "# results: " << (out / "summary.json").string() << "\n";
   return status;

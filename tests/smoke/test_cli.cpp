@@ -117,11 +117,11 @@ TEST(Smoke, SceneWritesOnlyWhatItAsksFor) {
   EXPECT_TRUE(fs::exists(out / "sh-coulomb" / "time_series.csv"));
 }
 
-TEST(Smoke, QuickIsphRunOfTheDefaultCaseWritesParticleSnapshots) {
+TEST(Smoke, QuickRunOfBothModelsOnTheDefaultCase) {
   const fs::path out = fresh_directory("sph_run");
   const std::string default_case = (source / "cases/column_collapse/group_a/a0.6.toml").string();
   // 4 mm spacing (about 260 particles) for 0.02 s: a few hundred steps.
-  const Result result = run("run " + default_case + " --model sph --rheology both --quiet --out " + out.string() +
+  const Result result = run("run " + default_case + " --model both --rheology both --quiet --out " + out.string() +
                             " --set sph.spacing_m=0.004 --set run.end_time_s=0.02 --set run.output_times_s=[0.01]");
   ASSERT_EQ(result.status, 0) << result.output;
   for (const std::string run_name : {"sph-coulomb", "sph-mu_i"}) {
@@ -137,6 +137,11 @@ TEST(Smoke, QuickIsphRunOfTheDefaultCaseWritesParticleSnapshots) {
   const std::string summary = read_file(out / "summary.json");
   EXPECT_NE(summary.find("\"model\": \"sph\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"resolution_unit\": \"particles\""), std::string::npos) << summary;
+  // Both models ran: their deposits on one grid, and the cross-model difference in the table.
+  const std::string deposits = read_file(out / "deposits.csv");
+  EXPECT_EQ(deposits.rfind("s_m,savage_hutter_coulomb_thickness_m,savage_hutter_mu_i_thickness_m,"
+                           "sph_coulomb_thickness_m,sph_mu_i_thickness_m\n", 0), 0u) << deposits.substr(0, 200);
+  EXPECT_NE(result.output.find("deposit difference sph vs savage_hutter (coulomb)"), std::string::npos);
 }
 
 }  // namespace
