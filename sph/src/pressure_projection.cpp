@@ -2,6 +2,8 @@
 
 #include "runout/sph/pressure_projection.hpp"
 
+#include "runout/sph/stress.hpp"
+
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -236,27 +238,10 @@ std::vector<Tensor2> mirrored_gradient_correction(const std::vector<Vec2>& point
                                                   std::size_t fluid_count, std::size_t real_count,
                                                   const std::vector<double>& volume,
                                                   const CubicSplineKernel& kernel) {
-  std::vector<Tensor2> correction(fluid_count, identity_tensor());
-  const long n = static_cast<long>(fluid_count);
-#pragma omp parallel for schedule(static)
-  for (long ia = 0; ia < n; ++ia) {
-    const std::size_t a = static_cast<std::size_t>(ia);
-    Tensor2 m{};
-    for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
-      const std::size_t b = neighbours.indices[k];
-      if (b >= fluid_count && b < real_count) continue;  // dummies: replaced by the mirrors
-      const Vec2 x_ba = points[b] - points[a];
-      const Vec2 g = volume[b] * kernel.gradient(points[a] - points[b]);
-      m.xx += x_ba.x * g.x; m.xy += x_ba.x * g.y;
-      m.yx += x_ba.y * g.x; m.yy += x_ba.y * g.y;
-    }
-    const double det = m.xx * m.yy - m.xy * m.yx;
-    // Near-singular (a particle with a one-sided or line-like neighbourhood, det -> 0 against 1
-    // inside): keep the plain gradient.
-    if (std::abs(det) < 0.1) continue;
-    correction[a] = {m.yy / det, -m.xy / det, -m.yx / det, m.xx / det};
-  }
-  return correction;
+  // The dummies are replaced by the mirrors; a near-singular neighbourhood (|det| < 0.1) keeps
+  // the plain gradient.
+  return bonet_lok_correction(points, neighbours, fluid_count, real_count, volume, kernel,
+                              CorrectionNeighbours::fluid_and_mirrors, 0.1);
 }
 
 std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points,

@@ -29,10 +29,10 @@ double RheologyAdapter::viscosity(double shear_rate, double pressure) const {
   return std::min(eta, viscosity_cap_);
 }
 
-std::vector<Tensor2> kernel_correction(const std::vector<Vec2>& points,
-                                       const NeighbourList& neighbours, std::size_t fluid_count,
-                                       std::size_t real_count, const std::vector<double>& volume,
-                                       const CubicSplineKernel& kernel) {
+std::vector<Tensor2> bonet_lok_correction(const std::vector<Vec2>& points, const NeighbourList& neighbours,
+                                          std::size_t fluid_count, std::size_t real_count,
+                                          const std::vector<double>& volume, const CubicSplineKernel& kernel,
+                                          CorrectionNeighbours selection, double minimum_determinant) {
   std::vector<Tensor2> correction(fluid_count, identity_tensor());
   const long n = static_cast<long>(fluid_count);
 #pragma omp parallel for schedule(static)
@@ -41,17 +41,27 @@ std::vector<Tensor2> kernel_correction(const std::vector<Vec2>& points,
     Tensor2 m{};
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
-      if (b >= real_count) continue;
+      const bool is_dummy = b >= fluid_count && b < real_count;
+      const bool is_mirror = b >= real_count;
+      if (selection == CorrectionNeighbours::real_particles ? is_mirror : is_dummy) continue;
       const Vec2 x_ba = points[b] - points[a];
       const Vec2 g = volume[b] * kernel.gradient(points[a] - points[b]);
       m.xx += x_ba.x * g.x; m.xy += x_ba.x * g.y;
       m.yx += x_ba.y * g.x; m.yy += x_ba.y * g.y;
     }
     const double det = m.xx * m.yy - m.xy * m.yx;
-    if (std::abs(det) < 1e-3) continue;  // too few neighbours: keep the plain gradient
+    if (std::abs(det) < minimum_determinant) continue;  // keep the plain gradient
     correction[a] = {m.yy / det, -m.xy / det, -m.yx / det, m.xx / det};
   }
   return correction;
+}
+
+std::vector<Tensor2> kernel_correction(const std::vector<Vec2>& points,
+                                       const NeighbourList& neighbours, std::size_t fluid_count,
+                                       std::size_t real_count, const std::vector<double>& volume,
+                                       const CubicSplineKernel& kernel) {
+  return bonet_lok_correction(points, neighbours, fluid_count, real_count, volume, kernel,
+                              CorrectionNeighbours::real_particles, 1e-3);
 }
 
 std::vector<Tensor2> strain_rate(const std::vector<Vec2>& points, const std::vector<Vec2>& velocity,
