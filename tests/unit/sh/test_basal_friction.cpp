@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "problems/paper_material.hpp"
+
 #include <cmath>
 
 #include "runout/common/rheology/mu_i.hpp"
@@ -10,18 +12,8 @@
 namespace runout::sh {
 namespace {
 
-common::rheology::MuIParameters paper_mu_i() {
-  // Liang & He 2014 Table/§2: mu_s = 0.6009, mu_2 = 0.8391, I_0 = 0.279; d_s, rho_s, phi as in
-  // the project's case files (cases/column_collapse, 1 mm quartz, phi = 1590/2650).
-  common::rheology::MuIParameters p;
-  p.mu_s = 0.6009;
-  p.mu_2 = 0.8391;
-  p.inertial_number_0 = 0.279;
-  p.grain_diameter = 1e-3;
-  p.grain_density = 2650.0;
-  p.solid_fraction = 1590.0 / 2650.0;
-  return p;
-}
+// Liang & He 2014's mu(I) parameters with the case files' grains (tests/problems/paper_material.hpp).
+common::rheology::MuIParameters paper_mu_i() { return runout::problems::paper_material().mu_i; }
 
 TEST(BasalFriction, CoulombSoftThresholdAndStopCriterion) {
   // numerics.md §4.5: S(q*) = sgn(q*) max(|q*| - dt mu g_n h, 0); stop iff |q*| <= dt g_n h mu.

@@ -293,16 +293,8 @@ RestResult run_at_rest(long cells, double length, const std::function<double(dou
   return result;
 }
 
-common::rheology::MuIParameters paper_mu_i() {
-  common::rheology::MuIParameters p;  // Liang & He 2014; d_s, rho_s, phi as in cases/column_collapse
-  p.mu_s = 0.6009;
-  p.mu_2 = 0.8391;
-  p.inertial_number_0 = 0.279;
-  p.grain_diameter = 1e-3;
-  p.grain_density = 2650.0;
-  p.solid_fraction = 1590.0 / 2650.0;
-  return p;
-}
+// Liang & He 2014's mu(I) parameters with the case files' grains (tests/problems/paper_material.hpp).
+common::rheology::MuIParameters paper_mu_i() { return runout::problems::paper_material().mu_i; }
 
 TEST(AxisymmetricRest, FlatLayerKeepsZeroDischarge) {
   // A uniform layer filling the disc up to the outer wall, at rest: the mass fluxes vanish

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "problems/paper_material.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,18 +15,8 @@
 namespace runout::sh {
 namespace {
 
-common::rheology::MuIParameters paper_mu_i() {
-  // Liang & He 2014: mu_s = 0.6009, mu_2 = 0.8391, I_0 = 0.279; d_s = 1 mm, rho_s = 2650 kg/m^3,
-  // phi = 1590/2650 as in cases/column_collapse.
-  common::rheology::MuIParameters p;
-  p.mu_s = 0.6009;
-  p.mu_2 = 0.8391;
-  p.inertial_number_0 = 0.279;
-  p.grain_diameter = 1e-3;
-  p.grain_density = 2650.0;
-  p.solid_fraction = 1590.0 / 2650.0;
-  return p;
-}
+// Liang & He 2014's mu(I) parameters with the case files' grains (tests/problems/paper_material.hpp).
+common::rheology::MuIParameters paper_mu_i() { return runout::problems::paper_material().mu_i; }
 
 struct PileResult {
   double depth_change = 0.0;  // max |h - h0| / H
