@@ -19,6 +19,18 @@ Energies energies(const std::vector<Vec2>& position, const std::vector<Vec2>& ve
   return e;
 }
 
+Energies axisymmetric_energies(const std::vector<Vec2>& position, const std::vector<Vec2>& velocity,
+                               const std::vector<double>& ring_mass, double gravity) {
+  Energies e;
+  for (std::size_t a = 0; a < position.size(); ++a) {
+    const double m = 2.0 * M_PI * ring_mass[a];
+    e.kinetic += 0.5 * m * dot(velocity[a], velocity[a]);
+    e.potential += m * gravity * position[a].y;
+    e.mass += m;
+  }
+  return e;
+}
+
 common::DepthProfile thickness_profile(const std::vector<Vec2>& position, double spacing,
                                        double bin, double length) {
   common::DepthProfile profile;

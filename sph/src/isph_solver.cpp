@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "runout/common/run_control.hpp"
+#include "runout/sph/axisymmetric.hpp"
 #include "runout/sph/density.hpp"
 #include "runout/sph/free_surface.hpp"
 #include "runout/sph/neighbour_search.hpp"
@@ -37,6 +38,35 @@ PpeSourceKind resolved_source(PpeSourceKind requested, common::rheology::Rheolog
 
 namespace {
 
+// The options the axisymmetric form does not implement, refused with the key that selects them.
+void check_axisymmetric_options(const SphOptions& options) {
+  auto refuse = [](const std::string& key, const std::string& value) {
+    throw common::SimulationError("sph: [sph] " + key + " = \"" + value +
+                                  "\" is not implemented for geometry = \"axisymmetric\"");
+  };
+  if (options.predictor == PredictorKind::explicit_stress) refuse("predictor", "explicit");
+  if (options.shifting) refuse("shifting", "true");
+  if (options.ppe_source == PpeSourceKind::divergence_free) refuse("ppe_source", "divergence_free");
+}
+
+// Points of a step in the order the operators index them: fluid, axis ghosts, wall dummies.
+std::vector<Vec2> step_points(const std::vector<Vec2>& fluid, const AxisGhosts& ghosts,
+                              const std::vector<Vec2>& wall) {
+  std::vector<Vec2> points(fluid);
+  points.insert(points.end(), ghosts.position.begin(), ghosts.position.end());
+  points.insert(points.end(), wall.begin(), wall.end());
+  return points;
+}
+
+// A per-fluid-particle field continued over the ghosts (the parent's value) and the dummies.
+std::vector<double> continue_field(const std::vector<double>& fluid_values, const AxisGhosts& ghosts,
+                                   std::size_t wall_count, double wall_value) {
+  std::vector<double> values(fluid_values);
+  for (std::size_t parent : ghosts.parent) values.push_back(fluid_values[parent]);
+  values.resize(values.size() + wall_count, wall_value);
+  return values;
+}
+
 }  // namespace
 
 IsphSolver::IsphSolver(Scene scene, const common::rheology::Material& material,
@@ -54,6 +84,15 @@ IsphSolver::IsphSolver(Scene scene, const common::rheology::Material& material,
       source_(resolved_source(options.ppe_source, kind)) {
   position_ = scene_.fluid;
   const std::size_t n = position_.size();
+  if (scene_.axisymmetric) {
+    check_axisymmetric_options(options_);
+    // Ring masses per radian m = rho dx^2 r of the lattice (axisymmetric.hpp), signed for the
+    // dummies past the axis.
+    ring_mass_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) ring_mass_[a] = mass_ * position_[a].x;
+    wall_ring_mass_.resize(scene_.wall.size());
+    for (std::size_t w = 0; w < scene_.wall.size(); ++w) wall_ring_mass_[w] = mass_ * scene_.wall[w].x;
+  }
   velocity_.assign(n, Vec2{});
   pressure_.assign(n, 0.0);
   density_.assign(n, reference_density_);
@@ -163,31 +202,53 @@ StepStatistics IsphSolver::step(double dt) {
   StepStatistics stats;
   const std::size_t nf = position_.size();
   const std::size_t nw = scene_.wall.size();
-  const std::size_t nr = nf + nw;
   const double h = kernel_.smoothing_length();
   const double radius = kernel_.support_radius();
   const bool khayyer = options_.stress_gradient == StressGradientKind::khayyer;
+  const bool axisymmetric = scene_.axisymmetric;
   const long nl = static_cast<long>(nf);
 
-  // 1. State at x^n.
+  // 1. State at x^n. Points: fluid, axis ghosts (axisymmetric only), wall dummies.
   auto start = Clock::now();
-  std::vector<Vec2> points(position_);
-  points.insert(points.end(), scene_.wall.begin(), scene_.wall.end());
+  const AxisGhosts ghosts = axisymmetric ? make_axis_ghosts(position_, radius) : AxisGhosts{};
+  const std::size_t ng = ghosts.parent.size();
+  const std::size_t nr = nf + ng + nw;
+  const std::vector<Vec2> points = step_points(position_, ghosts, scene_.wall);
   const NeighbourList list = find_neighbours(points, 0, nf, radius);
   timers_.neighbours += seconds_since(start);
 
   start = Clock::now();
-  density_ = kernel_density(points, list, nf, nr, mass_, kernel_);
-  std::vector<double> density_all(density_);
-  density_all.resize(nr, reference_density_);
-  std::vector<double> volume(nr);
-  for (std::size_t b = 0; b < nr; ++b) volume[b] = mass_ / density_all[b];
+  // Axisymmetric ring masses per point (ghosts: -m of the parent, axisymmetric.hpp).
+  std::vector<double> ring_mass_all;
+  if (axisymmetric) {
+    ring_mass_all = ring_mass_;
+    for (std::size_t parent : ghosts.parent) ring_mass_all.push_back(-ring_mass_[parent]);
+    ring_mass_all.insert(ring_mass_all.end(), wall_ring_mass_.begin(), wall_ring_mass_.end());
+    density_ = ring_density(points, list, nf, nr, ring_mass_all, kernel_);
+  } else {
+    density_ = kernel_density(points, list, nf, nr, mass_, kernel_);
+  }
+  const std::vector<double> density_all = continue_field(density_, ghosts, nw, reference_density_);
+  // Volumes of the planar operators: m/rho; axisymmetric: the area A_b = m_b/(rho_b r_b), and
+  // the planar mass mu_b = m_b / r_b of the viscous step.
+  std::vector<double> volume(nr), planar_mass;
+  if (axisymmetric) {
+    planar_mass.resize(nr);
+    for (std::size_t b = 0; b < nr; ++b) planar_mass[b] = ring_mass_all[b] / points[b].x;
+    for (std::size_t b = 0; b < nr; ++b) volume[b] = planar_mass[b] / density_all[b];
+  } else {
+    for (std::size_t b = 0; b < nr; ++b) volume[b] = mass_ / density_all[b];
+  }
   std::vector<Vec2> velocity_all(velocity_);
+  for (std::size_t parent : ghosts.parent)
+    velocity_all.push_back({-velocity_[parent].x, velocity_[parent].y});  // v_r -> -v_r
   velocity_all.resize(nr, Vec2{});
   const std::vector<Tensor2> correction =
       khayyer ? kernel_correction(points, list, nf, nr, volume, kernel_) : std::vector<Tensor2>{};
   const std::vector<Tensor2> rate =
       strain_rate(points, velocity_all, list, nf, nr, volume, kernel_, correction);
+  const std::vector<double> hoop_rate =
+      axisymmetric ? hoop_strain_rate(position_, velocity_) : std::vector<double>{};
   // Pressure handed to the rheology: a free-surface particle carries p = 0 at its centre in the
   // PPE, but its centre lies half a spacing below the surface it represents, so its confining
   // pressure is rho_0 |g| dx/2; with P = 0 the surface layer and thin fronts would be frictionless.
@@ -197,7 +258,8 @@ StepStatistics IsphSolver::step(double dt) {
       options_.surface_pressure_layers * reference_density_ * norm(scene_.gravity) * scene_.spacing;
   for (std::size_t a = 0; a < nf; ++a)
     rheology_pressure[a] = std::max(rheology_pressure[a], free_surface_[a] ? surface_pressure : 0.0);
-  viscosity_ = effective_viscosities(rate, rheology_pressure, adapter_, &inertial_number_evaluations_);
+  viscosity_ = effective_viscosities(rate, rheology_pressure, adapter_, &inertial_number_evaluations_,
+                                     axisymmetric ? &hoop_rate : nullptr);
   max_viscosity_ = 0.0;
   for (double eta : viscosity_) max_viscosity_ = std::max(max_viscosity_, eta);
 
@@ -219,25 +281,46 @@ StepStatistics IsphSolver::step(double dt) {
   }
   timers_.predictor += seconds_since(start);
 
-  // 3. At x*: mirrors, neighbours, rho*, free surface, PPE.
+  // 3. At x*: ghosts, mirrors (axisymmetric: the axis is a mirror plane), neighbours, rho*, free
+  // surface, PPE.
   start = Clock::now();
+  const AxisGhosts ghosts_star = axisymmetric ? make_axis_ghosts(position_star, radius) : AxisGhosts{};
+  const std::size_t ng_star = ghosts_star.parent.size();
+  const std::size_t nr_star = nf + ng_star + nw;
   const MirrorSet mirrors = make_mirrors(position_star, scene_.planes, radius);
-  std::vector<Vec2> points_star(position_star);
-  points_star.insert(points_star.end(), scene_.wall.begin(), scene_.wall.end());
+  std::vector<Vec2> points_star = step_points(position_star, ghosts_star, scene_.wall);
   points_star.insert(points_star.end(), mirrors.position.begin(), mirrors.position.end());
   const NeighbourList list_star = find_neighbours(points_star, 0, nf, radius);
-  const NeighbourList wall_list = find_neighbours(points_star, nf, nw, radius);
+  const NeighbourList wall_list =
+      options_.pressure_gradient == PressureGradientKind::symmetric
+          ? find_neighbours(points_star, nf + ng_star, nw, radius)
+          : NeighbourList{};
   timers_.neighbours += seconds_since(start);
 
   start = Clock::now();
-  const std::vector<double> density_star =
-      kernel_density(points_star, list_star, nf, nr, mass_, kernel_);
-  std::vector<double> volume_star(nr, mass_ / reference_density_);
-  for (std::size_t a = 0; a < nf; ++a) volume_star[a] = mass_ / density_star[a];
+  std::vector<double> density_star;
+  std::vector<double> planar_mass_star;  // mu_a = m_a / r_a* per fluid particle (axisymmetric)
+  if (axisymmetric) {
+    std::vector<double> ring_mass_star(ring_mass_);
+    for (std::size_t parent : ghosts_star.parent) ring_mass_star.push_back(-ring_mass_[parent]);
+    ring_mass_star.insert(ring_mass_star.end(), wall_ring_mass_.begin(), wall_ring_mass_.end());
+    density_star = ring_density(points_star, list_star, nf, nr_star, ring_mass_star, kernel_);
+    planar_mass_star.resize(nf);
+    for (std::size_t a = 0; a < nf; ++a) planar_mass_star[a] = ring_mass_[a] / position_star[a].x;
+  } else {
+    density_star = kernel_density(points_star, list_star, nf, nr_star, mass_, kernel_);
+  }
+  // Volumes per point: fluid m/rho* (axisymmetric mu/rho*), ghosts their parent's, dummies
+  // m/rho_0 (axisymmetric: rho dx^2 r / (rho_0 r), the same).
+  std::vector<double> volume_fluid_star(nf);
+  for (std::size_t a = 0; a < nf; ++a)
+    volume_fluid_star[a] = (axisymmetric ? planar_mass_star[a] : mass_) / density_star[a];
+  const std::vector<double> volume_star =
+      continue_field(volume_fluid_star, ghosts_star, nw, mass_ / reference_density_);
   FreeSurfaceParameters surface_parameters;
   surface_parameters.threshold = options_.free_surface_threshold;
   surface_parameters.cone_cos = std::cos(options_.free_surface_cone_deg * M_PI / 180.0);
-  free_surface_ = detect_free_surface(points_star, list_star, nf, nr, volume_star, kernel_,
+  free_surface_ = detect_free_surface(points_star, list_star, nf, nr_star, volume_star, kernel_,
                                       surface_parameters);
   // A compressed particle is not on a free surface, whatever its neighbourhood looks like: at a
   // thin front the geometric test flags particles squeezed onto each other or onto the bed, and
@@ -252,9 +335,10 @@ StepStatistics IsphSolver::step(double dt) {
   ppe.points = &points_star;
   ppe.neighbours = &list_star;
   ppe.fluid_count = nf;
-  ppe.real_count = nr;
+  ppe.real_count = nr_star;
   ppe.mirror_parent = &mirrors.parent;
   ppe.mass = mass_;
+  if (axisymmetric) ppe.planar_mass = &planar_mass_star;
   ppe.density = &density_star;
   ppe.reference_density = reference_density_;
   ppe.gravity = scene_.gravity;
@@ -274,7 +358,7 @@ StepStatistics IsphSolver::step(double dt) {
       double sum = 0.0;
       for (std::size_t k = list_star.begin(a); k < list_star.end(a); ++k) {
         const std::size_t b = list_star.indices[k];
-        if (b >= nr) continue;
+        if (b >= nr_star) continue;
         const Vec2 vb = b < nf ? velocity_star[b] : Vec2{};
         sum += dot(vb - velocity_star[a], kernel_.gradient(points_star[a] - points_star[b]));
       }
@@ -302,7 +386,7 @@ StepStatistics IsphSolver::step(double dt) {
   if (!report.success) {
     std::ostringstream message;
     message << "sph: pressure Poisson solve failed at t = " << time_ << " s (step " << steps_
-            << "): " << report.iterations << " CG iterations, relative residual " << report.error
+            << "): " << report.iterations << " Krylov iterations, relative residual " << report.error
             << " > ppe_rtol = " << options_.ppe_rtol << " (" << report.unknowns << " unknowns)";
     throw common::SimulationError(message.str());
   }
@@ -313,15 +397,15 @@ StepStatistics IsphSolver::step(double dt) {
 
   // 4. Corrector, eq. (15) and (19).
   start = Clock::now();
-  std::vector<double> pressure_all(pressure_);
-  const std::vector<double> wall_p = wall_pressure(points_star, wall_list, nf, nw, pressure_,
-                                                   density_star, scene_.gravity, kernel_);
-  pressure_all.insert(pressure_all.end(), wall_p.begin(), wall_p.end());
-  std::vector<double> density_star_all(density_star);
-  density_star_all.resize(nr, reference_density_);
   std::vector<Vec2> pressure_acc;
   if (options_.pressure_gradient == PressureGradientKind::mirrored_difference) {
-    // Mirrors carry the values the PPE's Neumann condition assumed (pressure_projection.hpp).
+    // Mirrors carry the values the PPE's Neumann condition assumed (pressure_projection.hpp);
+    // ghosts and dummies are left out of this form (zeros below are never read).
+    std::vector<double> pressure_all(pressure_);
+    pressure_all.resize(nr_star, 0.0);
+    std::vector<double> density_star_all(density_star);
+    density_star_all.resize(nr_star, reference_density_);
+    std::vector<double> volume_all(volume_star);
     for (std::size_t k = 0; k < mirrors.parent.size(); ++k) {
       const std::size_t b = mirrors.parent[k];
       double mirror_pressure = pressure_[b];
@@ -330,34 +414,58 @@ StepStatistics IsphSolver::step(double dt) {
             reference_density_ * dot(scene_.gravity, mirrors.position[k] - position_star[b]);
       pressure_all.push_back(mirror_pressure);
       density_star_all.push_back(density_star[b]);
+      volume_all.push_back(volume_star[b]);
     }
-    std::vector<double> volume_all(points_star.size());
-    for (std::size_t b = 0; b < volume_all.size(); ++b) volume_all[b] = mass_ / density_star_all[b];
     const std::vector<Tensor2> gradient_correction =
-        mirrored_gradient_correction(points_star, list_star, nf, nr, volume_all, kernel_);
-    pressure_acc = mirrored_pressure_acceleration(points_star, list_star, nf, nr, mass_,
+        mirrored_gradient_correction(points_star, list_star, nf, nr_star, volume_all, kernel_);
+    pressure_acc = mirrored_pressure_acceleration(points_star, list_star, nf, nr_star, volume_all,
                                                   density_star_all, pressure_all,
                                                   gradient_correction, kernel_);
   } else {
-    pressure_acc = pressure_acceleration(points_star, list_star, nf, nr, mass_, density_star_all,
-                                         pressure_all, kernel_);
+    // Fluid and ghosts (the parent's p, rho*), then the dummies with the Adami pressure.
+    const std::vector<double> pressure_fluid = continue_field(pressure_, ghosts_star, 0, 0.0);
+    std::vector<double> density_star_all = continue_field(density_star, ghosts_star, 0, 0.0);
+    std::vector<double> pressure_all(pressure_fluid);
+    const std::vector<double> wall_p =
+        wall_pressure(points_star, wall_list, nf + ng_star, nw, pressure_fluid, density_star_all,
+                      scene_.gravity, kernel_);
+    pressure_all.insert(pressure_all.end(), wall_p.begin(), wall_p.end());
+    density_star_all.resize(nr_star, reference_density_);
+    std::vector<double> planar_mass_all;
+    if (axisymmetric)
+      planar_mass_all = continue_field(planar_mass_star, ghosts_star, nw, mass_);
+    pressure_acc = pressure_acceleration(points_star, list_star, nf, nr_star, mass_, density_star_all,
+                                         pressure_all, kernel_,
+                                         axisymmetric ? &planar_mass_all : nullptr);
   }
   std::vector<Vec2> velocity_new(nf);
   for (std::size_t a = 0; a < nf; ++a) velocity_new[a] = velocity_star[a] + dt * pressure_acc[a];
   timers_.corrector += seconds_since(start);
 
-  // 5. Implicit viscous step (semi-implicit predictor).
+  // 5. Implicit viscous step (semi-implicit predictor), on the state at x^n (frozen eta^n).
   if (options_.predictor == PredictorKind::semi_implicit && max_viscosity_ > 0.0) {
     start = Clock::now();
-    const LinearSolveReport viscous = implicit_viscous_step(
-        points, list, nf, nr, mass_, density_all, viscosity_, kernel_,
-        options_.regularising_length2 * h * h, dt, options_.viscous_rtol,
-        options_.ppe_max_iterations, velocity_new);
+    LinearSolveReport viscous;
+    if (axisymmetric) {
+      AxisymmetricLayout layout;
+      layout.fluid_count = nf;
+      layout.ghost_count = ng;
+      layout.ghost_parent = &ghosts.parent;
+      viscous = axisymmetric_viscous_step(points, list, layout, nr, planar_mass, density_all,
+                                          viscosity_, kernel_, options_.regularising_length2 * h * h,
+                                          dt, options_.viscous_rtol, options_.ppe_max_iterations,
+                                          velocity_new);
+    } else {
+      viscous = implicit_viscous_step(points, list, nf, nr, mass_, density_all, viscosity_, kernel_,
+                                      options_.regularising_length2 * h * h, dt,
+                                      options_.viscous_rtol, options_.ppe_max_iterations,
+                                      velocity_new);
+    }
     timers_.viscous += seconds_since(start);
     if (!viscous.success) {
       std::ostringstream message;
       message << "sph: implicit viscous solve failed at t = " << time_ << " s (step " << steps_
-              << "): " << viscous.iterations << " CG iterations, relative residual "
+              << "): " << viscous.iterations << " iterations, relative residual "
               << viscous.error << " (eta_max = " << max_viscosity_ << " Pa s)";
       throw common::SimulationError(message.str());
     }

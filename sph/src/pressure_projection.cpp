@@ -78,7 +78,11 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
       if (r <= 0.0) continue;
       const double f = r * kernel.derivative(r);  // F_ab
       const double sum_rho = rho[a] + rho[b];
-      const double c = 8.0 * in.mass * f / (sum_rho * sum_rho * (r * r + in.epsilon2));
+      // Axisymmetric: mu_b w_ab in place of m (see the header).
+      const double mass_b =
+          in.planar_mass ? (*in.planar_mass)[b] * (points[a].x + points[j].x) / (2.0 * points[a].x)
+                         : in.mass;
+      const double c = 8.0 * mass_b * f / (sum_rho * sum_rho * (r * r + in.epsilon2));
       diagonal -= c;
       if (unknown[b] >= 0) row.emplace_back(static_cast<int>(row_index), static_cast<int>(unknown[b]), c);
       else if (c != 0.0) anchored[a] = 1;  // coupled to a p = 0 particle
@@ -166,15 +170,27 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
       return report;
     }
   const auto assembled = std::chrono::steady_clock::now();
-  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
-                           Eigen::DiagonalPreconditioner<double>> cg;
-  cg.setTolerance(in.rtol);
-  cg.setMaxIterations(in.max_iterations);
-  cg.compute(matrix);
-  const Eigen::VectorXd solution = cg.solveWithGuess(rhs, guess);
-  report.iterations = cg.iterations();
-  report.error = cg.error();
-  report.success = cg.info() == Eigen::Success;
+  Eigen::VectorXd solution;
+  if (in.planar_mass) {
+    Eigen::BiCGSTAB<SpMat, Eigen::DiagonalPreconditioner<double>> bicgstab;
+    bicgstab.setTolerance(in.rtol);
+    bicgstab.setMaxIterations(in.max_iterations);
+    bicgstab.compute(matrix);
+    solution = bicgstab.solveWithGuess(rhs, guess);
+    report.iterations = bicgstab.iterations();
+    report.error = bicgstab.error();
+    report.success = bicgstab.info() == Eigen::Success;
+  } else {
+    Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
+                             Eigen::DiagonalPreconditioner<double>> cg;
+    cg.setTolerance(in.rtol);
+    cg.setMaxIterations(in.max_iterations);
+    cg.compute(matrix);
+    solution = cg.solveWithGuess(rhs, guess);
+    report.iterations = cg.iterations();
+    report.error = cg.error();
+    report.success = cg.info() == Eigen::Success;
+  }
   const auto solved = std::chrono::steady_clock::now();
   report.assembly_seconds = std::chrono::duration<double>(assembled - start).count();
   report.solve_seconds = std::chrono::duration<double>(solved - assembled).count();
@@ -214,7 +230,8 @@ std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
                                         std::size_t real_count, double mass,
                                         const std::vector<double>& density,
                                         const std::vector<double>& pressure,
-                                        const CubicSplineKernel& kernel) {
+                                        const CubicSplineKernel& kernel,
+                                        const std::vector<double>* planar_mass) {
   std::vector<Vec2> acceleration(fluid_count);
   const long n = static_cast<long>(fluid_count);
 #pragma omp parallel for schedule(static)
@@ -226,9 +243,10 @@ std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
       const std::size_t b = neighbours.indices[k];
       if (b >= real_count) continue;
       const double pb = pressure[b] / (density[b] * density[b]);
-      sum += (pb + pa) * kernel.gradient(points[a] - points[b]);
+      const double mass_b = planar_mass ? (*planar_mass)[b] : 1.0;
+      sum += (mass_b * (pb + pa)) * kernel.gradient(points[a] - points[b]);
     }
-    acceleration[a] = (-mass) * sum;
+    acceleration[a] = (planar_mass ? -1.0 : -mass) * sum;
   }
   return acceleration;
 }
@@ -247,7 +265,8 @@ std::vector<Tensor2> mirrored_gradient_correction(const std::vector<Vec2>& point
 std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points,
                                                  const NeighbourList& neighbours,
                                                  std::size_t fluid_count, std::size_t real_count,
-                                                 double mass, const std::vector<double>& density,
+                                                 const std::vector<double>& volume,
+                                                 const std::vector<double>& density,
                                                  const std::vector<double>& pressure,
                                                  const std::vector<Tensor2>& correction,
                                                  const CubicSplineKernel& kernel) {
@@ -260,7 +279,7 @@ std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= fluid_count && b < real_count) continue;  // dummies: replaced by the mirrors
-      sum += (mass / density[b] * (pressure[b] - pressure[a])) * kernel.gradient(points[a] - points[b]);
+      sum += (volume[b] * (pressure[b] - pressure[a])) * kernel.gradient(points[a] - points[b]);
     }
     acceleration[a] = (-1.0 / density[a]) * (correction[a] * sum);
   }

@@ -29,7 +29,9 @@ void add_walls(Scene& scene, int layers, double wall_top) {
     const double x1 = p.has_right ? p.right_x + thickness : p.bed_x_max;
     add_lattice_block(scene.wall, x0, x1, -thickness, 0.0, dx);
   }
-  if (p.has_left) add_lattice_block(scene.wall, p.left_x - thickness, p.left_x, 0.0, wall_top, dx);
+  // The axis of an axisymmetric scene has no dummies (axisymmetric.hpp: ghosts).
+  if (p.has_left && !scene.axisymmetric)
+    add_lattice_block(scene.wall, p.left_x - thickness, p.left_x, 0.0, wall_top, dx);
   if (p.has_right)
     add_lattice_block(scene.wall, p.right_x, p.right_x + thickness, 0.0, wall_top, dx);
 }
@@ -56,6 +58,7 @@ double channel_length_for(const common::CaseSpec& spec, const SphOptions& option
 
 Scene build_collapse_scene(const common::CaseSpec& spec, const SphOptions& options) {
   Scene scene;
+  scene.axisymmetric = spec.geometry == common::Geometry::axisymmetric;  // flat bed (case_spec)
   const double theta = spec.slope_rad();
   const double dx = options.spacing;
   scene.spacing = dx;

@@ -49,8 +49,15 @@ common::Snapshot make_snapshot(const IsphSolver& solver) {
 std::string enabled_features(const common::CaseSpec& spec, const SphOptions& options,
                              common::rheology::RheologyKind rheology) {
   std::ostringstream out;
-  out << "sph: planar ISPH (Liang & He 2014), slope-aligned coordinates, slope "
-      << spec.slope_deg << " deg\n"
+  const bool axisymmetric = spec.geometry == common::Geometry::axisymmetric;
+  if (axisymmetric)
+    out << "sph: axisymmetric ISPH in (r, z): ring masses, axis ghosts with signed radius, hoop "
+           "terms, r-weighted PPE (BiCGSTAB + Jacobi); "
+           "energies and mass of the whole body\n";
+  else
+    out << "sph: planar ISPH (Liang & He 2014), slope-aligned coordinates, slope "
+        << spec.slope_deg << " deg\n";
+  out
       << "sph: rheology " << common::rheology::to_string(rheology) << ", regularisation "
       << common::rheology::to_string(spec.material.regularisation.kind) << "\n"
       << "sph: cubic spline kernel, h/dx = " << options.h_over_dx << ", dx = " << options.spacing
@@ -58,18 +65,20 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
       << "sph: predictor " << to_string(options.predictor) << ", stress gradient "
       << to_string(options.stress_gradient) << "\n"
       << "sph: PPE eq. (18), source " << to_string(resolved_source(options.ppe_source, rheology))
-      << ", CG + Jacobi, rtol " << options.ppe_rtol << ", mirrored walls (Neumann "
-      << to_string(options.wall_neumann) << "), pressure gradient "
+      << (axisymmetric ? ", BiCGSTAB + Jacobi" : ", CG + Jacobi") << ", rtol " << options.ppe_rtol
+      << ", mirrored walls (Neumann " << to_string(options.wall_neumann) << "), pressure gradient "
       << to_string(options.pressure_gradient)
-      << (options.pressure_gradient == PressureGradientKind::symmetric ? " (Adami wall pressure)"
-                                                                      : " (PPE mirrors)")
+      << (options.pressure_gradient == PressureGradientKind::symmetric
+              ? " (Adami wall pressure)"
+              : " (PPE mirrors)")
       << "\n"
       << "sph: surface pressure in the rheology " << options.surface_pressure_layers
       << " layers, shifting " << (options.shifting ? "lind2012" : "off") << "\n"
       << "sph: free surface two-step (eqs. 24-27 corrected), c_1 = "
       << options.free_surface_threshold << ", cone " << options.free_surface_cone_deg << " deg\n"
-      << "sph: walls " << options.wall_layers << " dummy layers, no slip; back wall normal to the bed"
-      << " (deviation on slopes)\n"
+      << "sph: walls " << options.wall_layers << " dummy layers, no slip; "
+      << (axisymmetric ? "axis r = 0 by ghosts" : "back wall normal to the bed (deviation on slopes)")
+      << "\n"
       << "sph: channel length " << channel_length_for(spec, options) << " m\n";
   return out.str();
 }
@@ -77,8 +86,6 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
 common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& options,
                            common::rheology::RheologyKind rheology,
                            const common::RunControl& control) {
-  if (spec.geometry != common::Geometry::planar)
-    throw common::SimulationError("sph: only planar geometry is implemented (axisymmetric: not yet)");
   const auto wall_start = std::chrono::steady_clock::now();
 
   // 1. Scene and solver.
@@ -93,8 +100,11 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
 
   common::RunRecord record;
   auto add_row = [&]() {
-    const Energies e = energies(solver.positions(), solver.velocities(), mass, spec.gravity,
-                                scene.slope_rad);
+    const Energies e =
+        solver.axisymmetric()
+            ? axisymmetric_energies(solver.positions(), solver.velocities(), solver.ring_masses(),
+                                    spec.gravity)
+            : energies(solver.positions(), solver.velocities(), mass, spec.gravity, scene.slope_rad);
     common::TimeSeriesRow row;
     row.time = solver.time();
     row.front_position = common::front_position(

@@ -97,16 +97,24 @@ double shear_rate_norm(const Tensor2& d) {
   return std::sqrt(2.0 * (d.xx * d.xx + d.xy * d.xy + d.yx * d.yx + d.yy * d.yy));
 }
 
+double shear_rate_norm(const Tensor2& d, double hoop_rate) {
+  return std::sqrt(2.0 * (d.xx * d.xx + d.xy * d.xy + d.yx * d.yx + d.yy * d.yy +
+                          hoop_rate * hoop_rate));
+}
+
 std::vector<double> effective_viscosities(const std::vector<Tensor2>& strain_rate_tensor,
                                           const std::vector<double>& pressure,
-                                          const RheologyAdapter& adapter, long* evaluations) {
+                                          const RheologyAdapter& adapter, long* evaluations,
+                                          const std::vector<double>* hoop_rate) {
   const std::size_t count = strain_rate_tensor.size();
   std::vector<double> eta(count);
   const long n = static_cast<long>(count);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
-    eta[a] = adapter.viscosity(shear_rate_norm(strain_rate_tensor[a]), pressure[a]);
+    const double rate = hoop_rate ? shear_rate_norm(strain_rate_tensor[a], (*hoop_rate)[a])
+                                  : shear_rate_norm(strain_rate_tensor[a]);
+    eta[a] = adapter.viscosity(rate, pressure[a]);
   }
   if (evaluations && adapter.rate_dependent()) *evaluations += n;
   return eta;

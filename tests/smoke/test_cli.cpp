@@ -144,4 +144,21 @@ TEST(Smoke, QuickRunOfBothModelsOnTheDefaultCase) {
   EXPECT_NE(result.output.find("deposit difference sph vs savage_hutter (coulomb)"), std::string::npos);
 }
 
+TEST(Smoke, AxisymmetricCaseRunsInBothModels) {
+  // Group B (issue #4): the same case file drives the radial depth-averaged model and the
+  // (r, z) ISPH model; 4 mm spacing (about 80 particles) for 0.02 s.
+  const fs::path out = fresh_directory("axisymmetric_run");
+  const std::string group_b = (source / "cases/column_collapse/group_b/a0.6.toml").string();
+  const Result result = run("run " + group_b + " --model both --rheology coulomb --quiet --out " + out.string() +
+                            " --set sph.spacing_m=0.004 --set run.end_time_s=0.02 --set run.output_times_s=[0.01]");
+  ASSERT_EQ(result.status, 0) << result.output;
+  EXPECT_NE(result.output.find("axisymmetric ISPH"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("Lube"), std::string::npos) << result.output;  // the experiment row
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_NE(summary.find("\"model\": \"sph\""), std::string::npos) << summary;
+  // Energies of the whole body [J], as the radial depth-averaged model reports them.
+  const std::string series = read_file(out / "sph-coulomb" / "time_series.csv");
+  EXPECT_FALSE(series.empty());
+}
+
 }  // namespace

@@ -46,4 +46,14 @@ inline Scene box_scene(double width, double depth, double dx, double density, in
   return scene;
 }
 
+// Axisymmetric cylinder 0 <= r <= radius (axis at r = 0, outer wall at r = radius) with a bed,
+// filled to `depth` with a lattice of spacing dx (axisymmetric.hpp).
+inline Scene cylinder_scene(double radius, double depth, double dx, double density, int layers = 3) {
+  Scene scene = box_scene(radius, depth, dx, density, layers);
+  scene.axisymmetric = true;
+  scene.wall.clear();
+  add_walls(scene, layers, 1.5 * depth);  // no dummies on the axis
+  return scene;
+}
+
 }  // namespace runout::sph::scenes

@@ -2,7 +2,7 @@
 // Integral outputs of an ISPH run, in the definitions shared with the depth-averaged model.
 //
 //   E_k = sum_i m_i |v_i|^2 / 2,  E_g = sum_i m_i g Z_i,  E_m = E_k + E_g     Liang & He 2014 eqs. (28)–(30)
-// per unit width [J/m], Z the lab height above the foot of the back wall (the datum of
+// per unit width [J/m] (axisymmetric: of the whole body [J]), Z the lab height above the foot of the back wall (the datum of
 // run_record.hpp): Z = -x sin(theta) + y cos(theta) in slope coordinates.
 // Thickness profile: bins of width `bin` along the bed from s = 0; in each bin the highest
 // particle centre plus dx/2 (the particle's own extent), 0 for an empty bin. The front is then
@@ -24,6 +24,10 @@ struct Energies {
 
 Energies energies(const std::vector<Vec2>& position, const std::vector<Vec2>& velocity,
                   double mass, double gravity, double slope_rad);
+// Axisymmetric (flat bed): the whole body, 2 pi sum_i m_i (...) with the ring masses per radian
+// m_i [kg/rad]: E_k, E_g [J], mass [kg] (the units of the depth-averaged radial model).
+Energies axisymmetric_energies(const std::vector<Vec2>& position, const std::vector<Vec2>& velocity,
+                               const std::vector<double>& ring_mass, double gravity);
 
 common::DepthProfile thickness_profile(const std::vector<Vec2>& position, double spacing,
                                        double bin, double length);

@@ -1,5 +1,8 @@
 #pragma once
-// One ISPH run on a Scene: the time step of Liang & He 2014 §2 (design/numerics.md §1.1):
+// One ISPH run on a Scene: the time step of Liang & He 2014 §2 (design/numerics.md §1.1), planar
+// or, with Scene::axisymmetric, in (r, z) (axisymmetric.hpp: ring masses, axis ghosts, hoop
+// terms, r-weighted PPE solved by BiCGSTAB; the explicit predictor, shifting and the
+// divergence-free source are refused there):
 //
 //  1. at x^n: neighbours, rho^n (eq. 12), D^n (eq. 22), eta^n from the rheology adapter with p^n;
 //  2. predictor, eqs. (8)–(10): v* = v^n + dt g [+ dt div(tau^n)/rho, eq. (11), predictor
@@ -94,7 +97,10 @@ class IsphSolver {
   double time() const { return time_; }
   long steps() const { return steps_; }
   double reference_density() const { return reference_density_; }
-  double particle_mass() const { return mass_; }
+  double particle_mass() const { return mass_; }  // planar rho dx^2 of the lattice [kg/m]
+  bool axisymmetric() const { return scene_.axisymmetric; }
+  // Axisymmetric ring masses per radian m_a = rho dx^2 r_a(0) [kg/rad] (empty when planar).
+  const std::vector<double>& ring_masses() const { return ring_mass_; }
   PpeSourceKind ppe_source() const { return source_; }
   const CubicSplineKernel& kernel() const { return kernel_; }
   const SolverTimers& timers() const { return timers_; }
@@ -120,6 +126,7 @@ class IsphSolver {
   std::vector<Vec2> position_, velocity_;
   std::vector<double> pressure_, density_, viscosity_;
   std::vector<char> free_surface_;
+  std::vector<double> ring_mass_, wall_ring_mass_;  // axisymmetric only [kg/rad]
   double time_ = 0.0;
   long steps_ = 0;
   double max_acceleration_ = 0.0;

@@ -72,6 +72,11 @@ struct PpeInput {
   const std::vector<double>* velocity_divergence = nullptr;
   Vec2 gravity{};
   const std::vector<char>* free_surface = nullptr;
+  // Axisymmetric form (axisymmetric.hpp, numerics.md §2.2): the planar mass mu_b = m_b / r_b per
+  // fluid particle (a mirror takes its parent's) replaces `mass`, each pair is weighted by
+  // w_ab = (r_a + r_b)/(2 r_a) with the signed radius r = x of the points (the axis mirrors at
+  // -r), and the matrix, no longer symmetric, is solved by BiCGSTAB + Jacobi. nullptr: planar.
+  const std::vector<double>* planar_mass = nullptr;
   const CubicSplineKernel* kernel = nullptr;
   double epsilon2 = 0.0;                         // eps^2 [m^2]
   double dt = 0.0;
@@ -92,12 +97,16 @@ std::vector<double> wall_pressure(const std::vector<Vec2>& points,
                                   const CubicSplineKernel& kernel);
 
 // -(grad p / rho)_a of eq. (15) for fluid targets; `pressure` and `density` per real point.
+// planar_mass: per real point, in place of the equal masses `mass` (axisymmetric: mu_b =
+// m_b / r_b, the ghosts their parent's, axisymmetric.hpp; the operator is then the planar
+// gradient of p on the (r, z) half-plane, which needs no hoop term); nullptr: `mass`.
 std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
                                         const NeighbourList& neighbours, std::size_t fluid_count,
                                         std::size_t real_count, double mass,
                                         const std::vector<double>& density,
                                         const std::vector<double>& pressure,
-                                        const CubicSplineKernel& kernel);
+                                        const CubicSplineKernel& kernel,
+                                        const std::vector<double>* planar_mass = nullptr);
 
 // Variant "mirrored_difference" of eq. (15) (SphOptions::pressure_gradient): the difference form
 //   (grad p)_a = L_a sum_b V_b (p_b - p_a) grad_a W_ab
@@ -108,7 +117,8 @@ std::vector<Vec2> pressure_acceleration(const std::vector<Vec2>& points,
 // p_a sum_b grad W term pushes particles next to a p = 0 surface twice as hard as the PPE
 // Laplacian predicts (a projection then over-corrects; measured: a water column blows up within
 // 6 steps at the back-wall corner with the symmetric form and Adami walls).
-// `pressure`, `density`, `volume`: per point, mirrors included.
+// `pressure`, `density`, `volume` (planar: m/rho; axisymmetric: the area A_b): per point, mirrors
+// included.
 std::vector<Tensor2> mirrored_gradient_correction(const std::vector<Vec2>& points,
                                                   const NeighbourList& neighbours,
                                                   std::size_t fluid_count, std::size_t real_count,
@@ -118,7 +128,8 @@ std::vector<Tensor2> mirrored_gradient_correction(const std::vector<Vec2>& point
 std::vector<Vec2> mirrored_pressure_acceleration(const std::vector<Vec2>& points,
                                                  const NeighbourList& neighbours,
                                                  std::size_t fluid_count, std::size_t real_count,
-                                                 double mass, const std::vector<double>& density,
+                                                 const std::vector<double>& volume,
+                                                 const std::vector<double>& density,
                                                  const std::vector<double>& pressure,
                                                  const std::vector<Tensor2>& correction,
                                                  const CubicSplineKernel& kernel);

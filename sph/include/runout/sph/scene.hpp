@@ -41,7 +41,13 @@ struct WallPlanes {
   double right_x = 0.0;
 };
 
+// Axisymmetric scenes (Scene::axisymmetric, axisymmetric.hpp): x is the radius r >= 0 and y the
+// height z above a horizontal bed; WallPlanes::has_left at left_x = 0 is the axis: no dummies
+// there (the ghosts across it stand in), the PPE mirrors across it are the ghosts of the pressure
+// equation, and the bed dummies continue past it to r = -wall_layers dx. Ring masses per radian
+// m = rho dx^2 r (particle_mass() is then the planar mass rho dx^2 of the lattice).
 struct Scene {
+  bool axisymmetric = false;
   std::vector<Vec2> fluid;            // initial fluid positions [m]
   std::vector<Vec2> wall;             // dummy wall particles [m], v = 0 always
   WallPlanes planes;
@@ -63,7 +69,8 @@ void add_lattice_block(std::vector<Vec2>& points, double x0, double x1, double y
 // Dummy layers for the wall planes in `scene.planes` up to height `wall_top` [m].
 void add_walls(Scene& scene, int layers, double wall_top);
 
-// The column collapse of a case: back wall at s = 0, bed to the channel end, gate removed at t = 0.
+// The column collapse of a case: back wall at s = 0 (axisymmetric: the axis r = 0), bed to the
+// channel end, gate removed at t = 0.
 Scene build_collapse_scene(const common::CaseSpec& spec, const SphOptions& options);
 
 // Channel length used for a case (options.channel_length, or the documented default) [m].

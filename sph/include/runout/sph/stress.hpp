@@ -70,10 +70,14 @@ std::vector<Tensor2> strain_rate(const std::vector<Vec2>& points, const std::vec
 
 // |gamma_dot| = sqrt(2 D:D) [1/s].
 double shear_rate_norm(const Tensor2& strain_rate_tensor);
+// Axisymmetric: with the hoop rate D_theta_theta = v_r/r [1/s] in D:D (axisymmetric.hpp).
+double shear_rate_norm(const Tensor2& strain_rate_tensor, double hoop_rate);
 
 // eta_a for every fluid particle; adds the number of inertial-number evaluations to *evaluations.
+// hoop_rate: D_theta_theta per fluid particle of an axisymmetric run, nullptr when planar.
 std::vector<double> effective_viscosities(const std::vector<Tensor2>& strain_rate_tensor,
                                           const std::vector<double>& pressure,
-                                          const RheologyAdapter& adapter, long* evaluations);
+                                          const RheologyAdapter& adapter, long* evaluations,
+                                          const std::vector<double>* hoop_rate = nullptr);
 
 }  // namespace runout::sph
