@@ -119,8 +119,18 @@ int study_convergence_command(const CommonOptions& options, const std::vector<st
   }
 
   for (const auto model : models) {
+    // A ladder of one model's table ([savage_hutter] or [sph]) is not run by the other model,
+    // which it would not change; keys of shared tables ([run], [material], ...) apply to both.
+    const std::string other_table = model == Model::sph ? "savage_hutter." : "sph.";
     std::vector<Ladder> ladders;
-    for (const auto& text : ladder_texts) ladders.push_back(parse_ladder(text));
+    for (const auto& text : ladder_texts) {
+      Ladder ladder = parse_ladder(text);
+      if (ladder.key.rfind(other_table, 0) != 0) ladders.push_back(std::move(ladder));
+    }
+    if (ladders.empty() && !ladder_texts.empty()) {
+      std::cerr << "study: no --ladder for model " << model_name(model) << "; it is skipped\n";
+      continue;
+    }
     if (ladders.empty()) ladders = default_ladders(model);
     for (const auto rheology : rheologies) {
       for (const auto& ladder : ladders) {

@@ -10,6 +10,7 @@
 
 #include "runout/common/run_control.hpp"
 #include "runout/sph/axisymmetric.hpp"
+#include "runout/sph/ghost_particles.hpp"
 #include "runout/sph/density.hpp"
 #include "runout/sph/free_surface.hpp"
 #include "runout/sph/neighbour_search.hpp"
@@ -49,8 +50,8 @@ void check_axisymmetric_options(const SphOptions& options) {
   if (options.ppe_source == PpeSourceKind::divergence_free) refuse("ppe_source", "divergence_free");
 }
 
-// Points of a step in the order the operators index them: fluid, axis ghosts, wall dummies.
-std::vector<Vec2> step_points(const std::vector<Vec2>& fluid, const AxisGhosts& ghosts,
+// Points of a step in the order the operators index them: fluid, ghosts, wall dummies.
+std::vector<Vec2> step_points(const std::vector<Vec2>& fluid, const GhostSet& ghosts,
                               const std::vector<Vec2>& wall) {
   std::vector<Vec2> points(fluid);
   points.insert(points.end(), ghosts.position.begin(), ghosts.position.end());
@@ -59,7 +60,7 @@ std::vector<Vec2> step_points(const std::vector<Vec2>& fluid, const AxisGhosts& 
 }
 
 // A per-fluid-particle field continued over the ghosts (the parent's value) and the dummies.
-std::vector<double> continue_field(const std::vector<double>& fluid_values, const AxisGhosts& ghosts,
+std::vector<double> continue_field(const std::vector<double>& fluid_values, const GhostSet& ghosts,
                                    std::size_t wall_count, double wall_value) {
   std::vector<double> values(fluid_values);
   for (std::size_t parent : ghosts.parent) values.push_back(fluid_values[parent]);
@@ -99,6 +100,13 @@ IsphSolver::IsphSolver(Scene scene, const common::rheology::Material& material,
   viscosity_.assign(n, 0.0);
   free_surface_.assign(n, 0);
   max_acceleration_ = norm(scene_.gravity);
+}
+
+GhostSet IsphSolver::make_ghosts(const std::vector<Vec2>& fluid) const {
+  const double radius = kernel_.support_radius();
+  if (scene_.axisymmetric) return make_axis_ghosts(fluid, radius);
+  if (scene_.periodic_length > 0.0) return make_periodic_images(fluid, scene_.periodic_length, radius);
+  return GhostSet{};
 }
 
 void IsphSolver::set_hydrostatic_pressure() {
@@ -208,9 +216,9 @@ StepStatistics IsphSolver::step(double dt) {
   const bool axisymmetric = scene_.axisymmetric;
   const long nl = static_cast<long>(nf);
 
-  // 1. State at x^n. Points: fluid, axis ghosts (axisymmetric only), wall dummies.
+  // 1. State at x^n. Points: fluid, ghosts (axisymmetric or periodic only), wall dummies.
   auto start = Clock::now();
-  const AxisGhosts ghosts = axisymmetric ? make_axis_ghosts(position_, radius) : AxisGhosts{};
+  const GhostSet ghosts = make_ghosts(position_);
   const std::size_t ng = ghosts.parent.size();
   const std::size_t nr = nf + ng + nw;
   const std::vector<Vec2> points = step_points(position_, ghosts, scene_.wall);
@@ -240,8 +248,9 @@ StepStatistics IsphSolver::step(double dt) {
     for (std::size_t b = 0; b < nr; ++b) volume[b] = mass_ / density_all[b];
   }
   std::vector<Vec2> velocity_all(velocity_);
-  for (std::size_t parent : ghosts.parent)
-    velocity_all.push_back({-velocity_[parent].x, velocity_[parent].y});  // v_r -> -v_r
+  for (std::size_t parent : ghosts.parent)  // axis ghosts: v_r -> -v_r
+    velocity_all.push_back({ghosts.reflected ? -velocity_[parent].x : velocity_[parent].x,
+                            velocity_[parent].y});
   velocity_all.resize(nr, Vec2{});
   const std::vector<Tensor2> correction =
       khayyer ? kernel_correction(points, list, nf, nr, volume, kernel_) : std::vector<Tensor2>{};
@@ -284,10 +293,12 @@ StepStatistics IsphSolver::step(double dt) {
   // 3. At x*: ghosts, mirrors (axisymmetric: the axis is a mirror plane), neighbours, rho*, free
   // surface, PPE.
   start = Clock::now();
-  const AxisGhosts ghosts_star = axisymmetric ? make_axis_ghosts(position_star, radius) : AxisGhosts{};
+  const GhostSet ghosts_star = make_ghosts(position_star);
   const std::size_t ng_star = ghosts_star.parent.size();
   const std::size_t nr_star = nf + ng_star + nw;
-  const MirrorSet mirrors = make_mirrors(position_star, scene_.planes, radius);
+  MirrorSet mirrors = make_mirrors(position_star, scene_.planes, radius);
+  if (scene_.periodic_length > 0.0)
+    add_periodic_mirrors(mirrors, position_star, scene_.planes, scene_.periodic_length, radius);
   std::vector<Vec2> points_star = step_points(position_star, ghosts_star, scene_.wall);
   points_star.insert(points_star.end(), mirrors.position.begin(), mirrors.position.end());
   const NeighbourList list_star = find_neighbours(points_star, 0, nf, radius);
@@ -337,6 +348,7 @@ StepStatistics IsphSolver::step(double dt) {
   ppe.fluid_count = nf;
   ppe.real_count = nr_star;
   ppe.mirror_parent = &mirrors.parent;
+  if (!mirrors.shift.empty()) ppe.mirror_shift = &mirrors.shift;
   ppe.mass = mass_;
   if (axisymmetric) ppe.planar_mass = &planar_mass_star;
   ppe.density = &density_star;
@@ -410,8 +422,9 @@ StepStatistics IsphSolver::step(double dt) {
       const std::size_t b = mirrors.parent[k];
       double mirror_pressure = pressure_[b];
       if (ppe.hydrostatic_mirrors)
-        mirror_pressure +=
-            reference_density_ * dot(scene_.gravity, mirrors.position[k] - position_star[b]);
+        mirror_pressure += reference_density_ * dot(scene_.gravity, mirrors.position[k] -
+                                                                        mirrors.shift_of(k) -
+                                                                        position_star[b]);
       pressure_all.push_back(mirror_pressure);
       density_star_all.push_back(density_star[b]);
       volume_all.push_back(volume_star[b]);
@@ -446,15 +459,18 @@ StepStatistics IsphSolver::step(double dt) {
   if (options_.predictor == PredictorKind::semi_implicit && max_viscosity_ > 0.0) {
     start = Clock::now();
     LinearSolveReport viscous;
-    if (axisymmetric) {
-      AxisymmetricLayout layout;
+    if (ng > 0) {
+      GhostLayout layout;
       layout.fluid_count = nf;
       layout.ghost_count = ng;
       layout.ghost_parent = &ghosts.parent;
-      viscous = axisymmetric_viscous_step(points, list, layout, nr, planar_mass, density_all,
-                                          viscosity_, kernel_, options_.regularising_length2 * h * h,
-                                          dt, options_.viscous_rtol, options_.ppe_max_iterations,
-                                          velocity_new);
+      layout.reflected = ghosts.reflected;
+      layout.axisymmetric = axisymmetric;
+      if (!axisymmetric) planar_mass.assign(nr, mass_);
+      viscous = ghosted_viscous_step(points, list, layout, nr, planar_mass, density_all, viscosity_,
+                                     kernel_, options_.regularising_length2 * h * h, dt,
+                                     options_.viscous_rtol, options_.ppe_max_iterations,
+                                     velocity_new);
     } else {
       viscous = implicit_viscous_step(points, list, nf, nr, mass_, density_all, viscosity_, kernel_,
                                       options_.regularising_length2 * h * h, dt,
@@ -479,6 +495,8 @@ StepStatistics IsphSolver::step(double dt) {
     max_acceleration = std::max(max_acceleration, norm(velocity_new[a] - velocity_[a]) / dt);
     position_[a] = position_[a] + (0.5 * dt) * (velocity_[a] + velocity_new[a]);
     velocity_[a] = velocity_new[a];
+    if (scene_.periodic_length > 0.0)  // back into [0, L)
+      position_[a].x -= scene_.periodic_length * std::floor(position_[a].x / scene_.periodic_length);
   }
   max_acceleration_ = std::max(max_acceleration, 1e-3 * norm(scene_.gravity));
   if (options_.shifting) {

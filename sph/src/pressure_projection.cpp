@@ -34,6 +34,27 @@ MirrorSet make_mirrors(const std::vector<Vec2>& fluid, const WallPlanes& planes,
   return mirrors;
 }
 
+void add_periodic_mirrors(MirrorSet& mirrors, const std::vector<Vec2>& fluid,
+                          const WallPlanes& planes, double length, double radius) {
+  mirrors.shift.resize(mirrors.position.size(), 0.0);
+  for (std::size_t a = 0; a < fluid.size(); ++a) {
+    const Vec2 p = fluid[a];
+    const bool near_bed = planes.has_bed && p.y < radius;
+    for (const double shift : {length, -length}) {
+      const bool near_end = shift > 0.0 ? p.x < radius : p.x > length - radius;
+      if (!near_end) continue;
+      mirrors.position.push_back({p.x + shift, p.y});
+      mirrors.parent.push_back(a);
+      mirrors.shift.push_back(shift);
+      if (near_bed) {
+        mirrors.position.push_back({p.x + shift, -p.y});
+        mirrors.parent.push_back(a);
+        mirrors.shift.push_back(shift);
+      }
+    }
+  }
+}
+
 PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressure) {
   using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
   const auto& points = *in.points;
@@ -87,8 +108,11 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
       if (unknown[b] >= 0) row.emplace_back(static_cast<int>(row_index), static_cast<int>(unknown[b]), c);
       else if (c != 0.0) anchored[a] = 1;  // coupled to a p = 0 particle
       // Mirror pressure p_b + rho_0 g.(x_j - x_b): the known part goes to the right-hand side.
-      if (j >= in.real_count && in.hydrostatic_mirrors)
-        mirror_source += c * in.reference_density * dot(in.gravity, points[j] - points[b]);
+      if (j >= in.real_count && in.hydrostatic_mirrors) {
+        const double shift = in.mirror_shift ? (*in.mirror_shift)[j - in.real_count] : 0.0;
+        mirror_source += c * in.reference_density *
+                         dot(in.gravity, points[j] - Vec2{shift, 0.0} - points[b]);
+      }
     }
     if (!(diagonal > 0.0)) {
       // No fluid partner (a particle alone among dummies): the row cannot carry a pressure; p = 0.

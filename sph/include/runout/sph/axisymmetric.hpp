@@ -14,12 +14,12 @@
 //
 // needs no near-axis correction factor (the f_1 of García-Senz et al. is for sums without ghosts).
 //
-// Axis ghosts (numerics.md §2.1 "Axis"): fluid particles within the kernel support of r = 0 are
+// Axis ghosts (numerics.md §2.1 "Axis"; ghost_particles.hpp): fluid particles within the kernel support of r = 0 are
 // mirrored to (-r, z) with v_r -> -v_r and the parent's density, pressure and viscosity. They are
 // neighbours in the explicit sums (density, shear rate, free surface); in the PPE and in the
 // pressure gradient their part is played by the PPE mirrors across the plane r = 0
 // (pressure_projection.hpp, WallPlanes::has_left at 0), and in the viscous solve they are
-// coupled into their parent's column with the sign of the reflection.
+// coupled into their parent's column with the sign of the reflection (ghosted_viscous_step).
 //
 // Shear rate: D_rr, D_rz, D_zz from eq. (22) on the half-plane, plus D_theta_theta = v_r / r;
 // |gamma_dot| = sqrt(2 (D_rr^2 + D_zz^2 + 2 D_rz^2 + D_theta_theta^2)) (numerics.md §2.1).
@@ -52,18 +52,9 @@
 
 #include "runout/sph/kernel.hpp"
 #include "runout/sph/neighbour_search.hpp"
-#include "runout/sph/predictor.hpp"
 #include "runout/sph/vec2.hpp"
 
 namespace runout::sph {
-
-struct AxisGhosts {
-  std::vector<Vec2> position;        // (-r, z) [m]
-  std::vector<std::size_t> parent;   // fluid index
-};
-
-// Ghosts of the fluid particles with r < radius.
-AxisGhosts make_axis_ghosts(const std::vector<Vec2>& fluid, double radius);
 
 // rho_a = (1/r_a) sum_b m_b W_ab (self term included) for the fluid targets [0, fluid_count),
 // points past real_count skipped; ring_mass per point [kg/rad], signed. Result [kg/m^3].
@@ -75,28 +66,5 @@ std::vector<double> ring_density(const std::vector<Vec2>& points, const Neighbou
 // D_theta_theta = v_r / r [1/s] per fluid particle.
 std::vector<double> hoop_strain_rate(const std::vector<Vec2>& position,
                                      const std::vector<Vec2>& velocity);
-
-// The points of a step: [fluid | axis ghosts | wall dummies], as the operators index them.
-struct AxisymmetricLayout {
-  std::size_t fluid_count = 0;
-  std::size_t ghost_count = 0;
-  const std::vector<std::size_t>* ghost_parent = nullptr;  // fluid index of ghost fluid_count + k
-};
-
-// The semi-implicit viscous step in axisymmetric form (see above), in place on
-// velocity[0, fluid_count): (I - dt L_eta + dt H) v = v^dagger, H the hoop term of the r
-// component. planar_mass and density per real point (ghosts: the parent's; dummies: rho_0 dx^2
-// and rho_0), viscosity per fluid particle. BiCGSTAB + Jacobi per component; the iterations of
-// both components are summed.
-LinearSolveReport axisymmetric_viscous_step(const std::vector<Vec2>& points,
-                                            const NeighbourList& neighbours,
-                                            const AxisymmetricLayout& layout,
-                                            std::size_t real_count,
-                                            const std::vector<double>& planar_mass,
-                                            const std::vector<double>& density,
-                                            const std::vector<double>& viscosity,
-                                            const CubicSplineKernel& kernel, double epsilon2,
-                                            double dt, double rtol, long max_iterations,
-                                            std::vector<Vec2>& velocity);
 
 }  // namespace runout::sph

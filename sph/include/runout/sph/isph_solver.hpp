@@ -2,7 +2,8 @@
 // One ISPH run on a Scene: the time step of Liang & He 2014 §2 (design/numerics.md §1.1), planar
 // or, with Scene::axisymmetric, in (r, z) (axisymmetric.hpp: ring masses, axis ghosts, hoop
 // terms, r-weighted PPE solved by BiCGSTAB; the explicit predictor, shifting and the
-// divergence-free source are refused there):
+// divergence-free source are refused there), or periodic in x with Scene::periodic_length
+// (ghost_particles.hpp):
 //
 //  1. at x^n: neighbours, rho^n (eq. 12), D^n (eq. 22), eta^n from the rheology adapter with p^n;
 //  2. predictor, eqs. (8)–(10): v* = v^n + dt g [+ dt div(tau^n)/rho, eq. (11), predictor
@@ -38,6 +39,7 @@
 #include <vector>
 
 #include "runout/common/rheology/material.hpp"
+#include "runout/sph/ghost_particles.hpp"
 #include "runout/sph/kernel.hpp"
 #include "runout/sph/options.hpp"
 #include "runout/sph/scene.hpp"
@@ -111,6 +113,7 @@ class IsphSolver {
   long wall_contacts() const { return wall_contacts_; }
 
  private:
+  GhostSet make_ghosts(const std::vector<Vec2>& fluid) const;  // axis ghosts or periodic images
   [[noreturn]] void fail(std::size_t particle, const std::string& quantity, double value) const;
   void check_state();
   long enforce_wall_clearance();

@@ -31,11 +31,20 @@ namespace runout::sph {
 struct MirrorSet {
   std::vector<Vec2> position;
   std::vector<std::size_t> parent;  // fluid index
+  // Periodic images (add_periodic_mirrors): the translation x_image - x_parent along x [m] per
+  // mirror, taken out of the hydrostatic offset (a periodic pressure); empty: none.
+  std::vector<double> shift;
+  Vec2 shift_of(std::size_t k) const { return {shift.empty() ? 0.0 : shift[k], 0.0}; }
 };
 
 // Mirror images of the fluid particles within `radius` of a wall plane (and double mirrors at
 // corners where the particle is within `radius` of both planes).
 MirrorSet make_mirrors(const std::vector<Vec2>& fluid, const WallPlanes& planes, double radius);
+
+// Appends the periodic images of the fluid within `radius` of x = 0 or x = length (and their
+// mirrors across the bed) as PPE mirrors carrying the parent's pressure (ghost_particles.hpp).
+void add_periodic_mirrors(MirrorSet& mirrors, const std::vector<Vec2>& fluid,
+                          const WallPlanes& planes, double length, double radius);
 
 struct PpeReport {
   long iterations = 0;
@@ -54,6 +63,7 @@ struct PpeInput {
   std::size_t fluid_count = 0;
   std::size_t real_count = 0;                  // fluid + wall
   const std::vector<std::size_t>* mirror_parent = nullptr;
+  const std::vector<double>* mirror_shift = nullptr;  // MirrorSet::shift, nullptr: no images
   double mass = 0.0;
   const std::vector<double>* density = nullptr;  // rho* per fluid particle
   double reference_density = 0.0;                // rho_0

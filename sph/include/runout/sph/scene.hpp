@@ -48,6 +48,9 @@ struct WallPlanes {
 // m = rho dx^2 r (particle_mass() is then the planar mass rho dx^2 of the lattice).
 struct Scene {
   bool axisymmetric = false;
+  // > 0: periodic in x over [0, L) [m] (ghost_particles.hpp): particles leaving one end enter at
+  // the other; the bed dummies must continue a kernel support past both ends. 0: not periodic.
+  double periodic_length = 0.0;
   std::vector<Vec2> fluid;            // initial fluid positions [m]
   std::vector<Vec2> wall;             // dummy wall particles [m], v = 0 always
   WallPlanes planes;
