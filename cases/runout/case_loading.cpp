@@ -21,6 +21,13 @@ LoadedCase load_case(const std::string& path, const std::vector<std::string>& ov
   // Both numerics tables are read whatever the --model, so a typo in either is caught.
   loaded.sh_options = sh::read_options(document);
   loaded.sph_options = sph::read_options(document);
+  if (loaded.spec.geometry == common::Geometry::axisymmetric) {
+    const sph::OptionChoice unsupported = sph::unsupported_axisymmetric_option(loaded.sph_options);
+    if (!unsupported.key.empty())
+      document.section("sph").fail(unsupported.key,
+                                   "a choice implemented for geometry = \"axisymmetric\"",
+                                   unsupported.value);
+  }
   if (document.has_section("study")) {
     const common::Section study = document.section("study");
     loaded.study_exact = study.choice("exact", "none", {"none", "dam_break_front"});

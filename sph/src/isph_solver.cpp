@@ -41,13 +41,10 @@ namespace {
 
 // The options the axisymmetric form does not implement, refused with the key that selects them.
 void check_axisymmetric_options(const SphOptions& options) {
-  auto refuse = [](const std::string& key, const std::string& value) {
-    throw common::SimulationError("sph: [sph] " + key + " = \"" + value +
-                                  "\" is not implemented for geometry = \"axisymmetric\"");
-  };
-  if (options.predictor == PredictorKind::explicit_stress) refuse("predictor", "explicit");
-  if (options.shifting) refuse("shifting", "true");
-  if (options.ppe_source == PpeSourceKind::divergence_free) refuse("ppe_source", "divergence_free");
+  const OptionChoice unsupported = unsupported_axisymmetric_option(options);
+  if (!unsupported.key.empty())
+    throw common::SimulationError("sph: [sph] " + unsupported.key + " = " + unsupported.value +
+                                  " is not implemented for geometry = \"axisymmetric\"");
 }
 
 // Points of a step in the order the operators index them: fluid, ghosts, wall dummies.

@@ -90,4 +90,12 @@ SphOptions read_options(common::CaseDocument& document) {
   return o;
 }
 
+OptionChoice unsupported_axisymmetric_option(const SphOptions& options) {
+  if (options.predictor == PredictorKind::explicit_stress) return {"predictor", "\"explicit\""};
+  if (options.shifting) return {"shifting", "true"};
+  if (options.ppe_source == PpeSourceKind::divergence_free)
+    return {"ppe_source", "\"divergence_free\""};
+  return {};
+}
+
 }  // namespace runout::sph

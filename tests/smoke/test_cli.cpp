@@ -159,6 +159,10 @@ TEST(Smoke, AxisymmetricCaseRunsInBothModels) {
   // Energies of the whole body [J], as the radial depth-averaged model reports them.
   const std::string series = read_file(out / "sph-coulomb" / "time_series.csv");
   EXPECT_FALSE(series.empty());
+  // A numerics choice the axisymmetric ISPH form does not implement is refused at load time.
+  const Result refused = run("check " + group_b + " --set sph.shifting=true");
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("sph.shifting"), std::string::npos) << refused.output;
 }
 
 }  // namespace

@@ -82,4 +82,12 @@ struct SphOptions {
 
 SphOptions read_options(common::CaseDocument& document);
 
+// The first [sph] choice the axisymmetric form (axisymmetric.hpp) does not implement, as
+// {key, value}: predictor = "explicit", shifting = true, ppe_source = "divergence_free"; empty
+// strings when there is none. The driver rejects such a case file, the solver refuses to start.
+struct OptionChoice {
+  std::string key, value;
+};
+OptionChoice unsupported_axisymmetric_option(const SphOptions& options);
+
 }  // namespace runout::sph
