@@ -87,6 +87,8 @@ SphOptions read_options(common::CaseDocument& document) {
   o.max_steps = s.integer("max_steps", o.max_steps, 1, 1000000000L);
   o.end_when_stopped = s.boolean("end_when_stopped", o.end_when_stopped);
   o.profile_bin = s.number("profile_bin_m", o.profile_bin, Range::non_negative(), "m");
+  o.energy_growth_limit =
+      s.number("energy_growth_limit", o.energy_growth_limit, Range::positive(), "-");
   return o;
 }
 

@@ -44,6 +44,26 @@ common::Snapshot make_snapshot(const IsphSolver& solver) {
   return snapshot;
 }
 
+// A granular or viscous run only dissipates: E_m rising by more than `limit` x the column's
+// energy scale is a numerical instability; stop with the fastest particle named.
+void check_energy_growth(const IsphSolver& solver, const Energies& e, double initial_mechanical,
+                         double energy_scale, double limit) {
+  const double rise = e.kinetic + e.potential - initial_mechanical;
+  if (!(rise > limit * energy_scale)) return;
+  const auto& v = solver.velocities();
+  std::size_t fastest = 0;
+  for (std::size_t a = 1; a < v.size(); ++a)
+    if (norm(v[a]) > norm(v[fastest])) fastest = a;
+  const Vec2 x = solver.positions()[fastest];
+  std::ostringstream message;
+  message << "sph: unstable: the mechanical energy rose by " << rise << " (more than "
+          << "energy_growth_limit = " << limit << " x the column energy " << energy_scale
+          << ") at t = " << solver.time() << " s (step " << solver.steps() << "); fastest particle "
+          << fastest << " at (" << x.x << ", " << x.y << ") m with |v| = " << norm(v[fastest])
+          << " m/s";
+  throw common::SimulationError(message.str());
+}
+
 }  // namespace
 
 std::string enabled_features(const common::CaseSpec& spec, const SphOptions& options,
@@ -119,6 +139,8 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
   add_row();
   // Stop threshold: a fraction of the column's own energy scale (runout_metrics.hpp).
   common::StopDetector stop = common::StopDetector::for_case(spec);
+  const double energy_scale = common::column_energy_scale(spec);
+  const double initial_mechanical = record.time_series.front().mechanical_energy;
 
   std::vector<double> outputs = spec.run.output_times;
   std::sort(outputs.begin(), outputs.end());
@@ -155,6 +177,7 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
     if (spec.run.time_series_interval <= 0.0 || t - last_row >= spec.run.time_series_interval ||
         output_now) {
       const Energies e = add_row();
+      check_energy_growth(solver, e, initial_mechanical, energy_scale, options.energy_growth_limit);
       stop.update(t, e.kinetic);
       if (e.kinetic > stop.threshold()) has_moved = true;
       last_row = t;

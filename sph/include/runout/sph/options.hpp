@@ -78,6 +78,10 @@ struct SphOptions {
   // established the stop, as the depth-averaged model does (key: end_when_stopped).
   bool end_when_stopped = true;
   double profile_bin = 0.0;         // [m] bin width of the thickness profile, 0: dx (key: profile_bin_m)
+  // Stability guard: no rheology of the project is an energy source, so a run whose mechanical
+  // energy E_m rises above E_m(0) by more than this fraction of the column's energy scale
+  // (runout_metrics.hpp) is unstable and stops with a diagnosis (key: energy_growth_limit).
+  double energy_growth_limit = 0.05;
 };
 
 SphOptions read_options(common::CaseDocument& document);
