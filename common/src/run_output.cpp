@@ -171,6 +171,36 @@ std::string time_series_csv(const std::vector<TimeSeriesRow>& rows) {
   return csv;
 }
 
+std::string velocity_profile_csv(const std::vector<VelocityProfileRow>& rows) {
+  std::string csv = "time_s,station_m,n_m,u_along_m_s,u_normal_m_s,speed_m_s\n";
+  for (const VelocityProfileRow& row : rows) {
+    csv += format_number(row.time) + ',' + format_number(row.station) + ',' +
+           format_number(row.normal) + ',' + format_number(row.velocity_along) + ',' +
+           format_number(row.velocity_normal) + ',' + format_number(row.speed) + '\n';
+  }
+  return csv;
+}
+
+std::string flow_interface_csv(const std::vector<FlowInterfaceRow>& rows) {
+  std::string csv = "time_s,station_m,interface_height_m,surface_height_m,speed_threshold_m_s,samples\n";
+  for (const FlowInterfaceRow& row : rows) {
+    csv += format_number(row.time) + ',' + format_number(row.station) + ',' +
+           format_number(row.interface_height) + ',' + format_number(row.surface_height) + ',' +
+           format_number(row.speed_threshold) + ',' + std::to_string(row.samples) + '\n';
+  }
+  return csv;
+}
+
+std::string flowing_layer_csv(const std::vector<FlowingLayerRow>& rows) {
+  std::string csv = "time_s,s_m,interface_height_m,surface_height_m,samples\n";
+  for (const FlowingLayerRow& row : rows) {
+    csv += format_number(row.time) + ',' + format_number(row.along) + ',' +
+           format_number(row.interface_height) + ',' + format_number(row.surface_height) + ',' +
+           std::to_string(row.samples) + '\n';
+  }
+  return csv;
+}
+
 void write_summary_attributes(H5::H5File& file, const RunSummary& summary) {
   using output::write_double_attribute;
   using output::write_int64_attribute;
@@ -278,6 +308,18 @@ void RunOutput::write_record(const RunRecord& record) {
   if (metadata_.write_time_series) {
     output::write_text_file_atomically(join(directory_, "time_series.csv"),
                                        time_series_csv(record.time_series));
+  }
+  if (!record.velocity_profiles.empty()) {
+    output::write_text_file_atomically(join(directory_, "velocity_profile.csv"),
+                                       velocity_profile_csv(record.velocity_profiles));
+  }
+  if (!record.flow_interfaces.empty()) {
+    output::write_text_file_atomically(join(directory_, "flow_interface.csv"),
+                                       flow_interface_csv(record.flow_interfaces));
+  }
+  if (!record.flowing_layers.empty()) {
+    output::write_text_file_atomically(join(directory_, "flowing_layer.csv"),
+                                       flowing_layer_csv(record.flowing_layers));
   }
   const RunSummary& summary = record.summary;
   output::write_hdf5_file_atomically(join(directory_, "run.h5"), [&](H5::H5File& file) {

@@ -89,6 +89,12 @@ SphOptions read_options(common::CaseDocument& document) {
   o.profile_bin = s.number("profile_bin_m", o.profile_bin, Range::non_negative(), "m");
   o.energy_growth_limit =
       s.number("energy_growth_limit", o.energy_growth_limit, Range::positive(), "-");
+  o.profile_interval = s.number("profile_interval_s", o.profile_interval, Range::non_negative(), "s");
+  o.profile_station = s.number("profile_station_m", o.profile_station, Range::non_negative(), "m");
+  o.profile_half_width =
+      s.number("profile_half_width_m", o.profile_half_width, Range::non_negative(), "m");
+  o.profile_speed_threshold = s.number("profile_speed_threshold_m_s", o.profile_speed_threshold,
+                                       Range::non_negative(), "m/s");
   return o;
 }
 

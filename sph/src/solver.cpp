@@ -11,9 +11,11 @@
 #include "runout/common/progress.hpp"
 #include "runout/common/run_output.hpp"
 #include "runout/common/runout_metrics.hpp"
+#include "runout/common/velocity_profile.hpp"
 #include "runout/sph/diagnostics.hpp"
 #include "runout/sph/isph_solver.hpp"
 #include "runout/sph/scene.hpp"
+#include "runout/sph/station_profiles.hpp"
 
 namespace runout::sph {
 
@@ -99,7 +101,18 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
       << "sph: walls " << options.wall_layers << " dummy layers, no slip; "
       << (axisymmetric ? "axis r = 0 by ghosts" : "back wall normal to the bed (deviation on slopes)")
       << "\n"
-      << "sph: channel length " << channel_length_for(spec, options) << " m\n";
+      << "sph: channel length " << channel_length_for(spec, options) << " m\n"
+      << "sph: stability guard: E_m may not rise by more than " << options.energy_growth_limit
+      << " x the column energy\n";
+  if (options.profile_interval > 0.0)
+    out << "sph: station velocity profiles (Fig. 5) every " << options.profile_interval
+        << " s at " << (options.profile_station > 0.0 ? std::to_string(options.profile_station) + " m"
+                                                      : std::string("d_i + (d_inf - d_i)/3"))
+        << ", static below "
+        << (options.profile_speed_threshold > 0.0
+                ? options.profile_speed_threshold
+                : common::default_static_speed_threshold(spec.gravity, spec.column.height))
+        << " m/s\n";
   return out.str();
 }
 
@@ -158,6 +171,9 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
   long ppe_steps = 0;
   double max_ppe_error = 0.0;
   bool has_moved = false;
+  // Particle states for the station velocity profiles (Fig. 5), computed once d_inf is known.
+  ProfileHistory profiles(options.profile_interval);
+  if (profiles.due(solver.time())) profiles.record(solver.time(), solver.positions(), solver.velocities());
   while (solver.time() < end * (1.0 - 1e-12)) {
     if (solver.steps() >= options.max_steps)
       throw common::SimulationError("sph: max_steps = " + std::to_string(options.max_steps) +
@@ -186,6 +202,7 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
       if (control.output && spec.run.write_fields) control.output->write_snapshot(make_snapshot(solver));
       ++next_output;
     }
+    if (profiles.due(t)) profiles.record(t, solver.positions(), solver.velocities());
     progress.update(t, solver.steps(), dt);
     // Only a stop after motion ends the run (a column starts below the threshold, at rest).
     if (options.end_when_stopped && has_moved && stop.stopped()) break;  // last row added below
@@ -244,6 +261,23 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
   c["initial_volume_particles_m2"] =
       static_cast<double>(summary.resolution) * scene.spacing * scene.spacing;
   c["initial_volume_case_m2"] = spec.initial_volume();
+  // Station velocity profiles and static/flowing interface (station_profiles.hpp).
+  if (profiles.enabled()) {
+    if (profiles.last_time() < solver.time())
+      profiles.record(solver.time(), solver.positions(), solver.velocities());
+    const double station = options.profile_station > 0.0
+                               ? options.profile_station
+                               : paper_profile_station(spec.gate_position_along_bed(), summary.final_spread);
+    const double half_width = options.profile_half_width > 0.0 ? options.profile_half_width : scene.spacing;
+    const double threshold = options.profile_speed_threshold > 0.0
+                                 ? options.profile_speed_threshold
+                                 : common::default_static_speed_threshold(spec.gravity, spec.column.height);
+    profiles.fill(station, half_width, threshold, bin, record);
+    c["profile_station_m"] = station;
+    c["profile_half_width_m"] = half_width;
+    c["profile_speed_threshold_m_s"] = threshold;
+    c["profile_samples"] = static_cast<double>(profiles.size());
+  }
   if (control.output) control.output->write_record(record);
   return record;
 }

@@ -2,6 +2,7 @@
 // write what the case asks for (and only that), and bad input exits 2 without touching results.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -163,6 +164,26 @@ TEST(Smoke, AxisymmetricCaseRunsInBothModels) {
   const Result refused = run("check " + group_b + " --set sph.shifting=true");
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find("sph.shifting"), std::string::npos) << refused.output;
+}
+
+TEST(Smoke, SphRunWritesTheStationVelocityProfile) {
+  const fs::path out = fresh_directory("sph_profile");
+  const std::string default_case = (source / "cases/column_collapse/group_a/a0.6.toml").string();
+  // 4 mm spacing for 0.02 s, the station inside the column (0.04 m < d_i), where the gate's
+  // release has set the material moving: a few hundred steps.
+  const Result result = run("run " + default_case + " --model sph --rheology coulomb --quiet --out " + out.string() +
+                            " --set sph.spacing_m=0.004 --set run.end_time_s=0.02 --set run.write_fields=false"
+                            " --set sph.profile_interval_s=0.01 --set sph.profile_station_m=0.04");
+  ASSERT_EQ(result.status, 0) << result.output;
+  const std::string profile = read_file(out / "sph-coulomb" / "velocity_profile.csv");
+  EXPECT_EQ(profile.rfind("time_s,station_m,n_m,u_along_m_s,u_normal_m_s,speed_m_s\n", 0), 0u)
+      << profile.substr(0, 200);
+  EXPECT_NE(profile.find("\n0.01"), std::string::npos);  // a row of the t = 0.01 s sample
+  const std::string interface = read_file(out / "sph-coulomb" / "flow_interface.csv");
+  // t = 0, 0.01, 0.02 s: the header and three rows.
+  EXPECT_EQ(std::count(interface.begin(), interface.end(), '\n'), 4) << interface;
+  const std::string summary = read_file(out / "summary.json");
+  EXPECT_NE(summary.find("\"profile_station_m\": 0.04"), std::string::npos) << summary;
 }
 
 }  // namespace

@@ -592,6 +592,62 @@ TEST_F(RunOutputTest, EmptyRecordGivesZeroLengthDatasets) {
             "time_s,front_position_m,kinetic_energy,potential_energy,mechanical_energy,mass\n");
 }
 
+// velocity_profile.csv, flow_interface.csv, flowing_layer.csv: only when the record has rows, values exact.
+TEST_F(RunOutputTest, StationProfilesAreWrittenOnlyWhenPresent) {
+  RunOutput without((root_ / "without").string(), test_metadata());
+  without.write_record(test_record());
+  EXPECT_FALSE(fs::exists(root_ / "without" / "velocity_profile.csv"));
+  EXPECT_FALSE(fs::exists(root_ / "without" / "flow_interface.csv"));
+  EXPECT_FALSE(fs::exists(root_ / "without" / "flowing_layer.csv"));
+
+  RunRecord record = test_record();
+  record.velocity_profiles.push_back({0.25, 0.1106, 0.0005, 0.125, -0.0625, 0.1397542485937369});
+  record.velocity_profiles.push_back({0.25, 0.1106, 0.0015, 0.5, 0.0, 0.5});
+  record.flow_interfaces.push_back({0.25, 0.1106, 0.00075, 0.0015, 0.007, 2});
+  record.flow_interfaces.push_back({0.0, 0.1106, std::numeric_limits<double>::quiet_NaN(),
+                                    std::numeric_limits<double>::quiet_NaN(), 0.007, 0});
+  record.flowing_layers.push_back({0.25, 0.0005, 0.01, 0.0495, 99});
+  RunOutput with((root_ / "with").string(), test_metadata());
+  with.write_record(record);
+  // Each file: the header of run_output.hpp, then one row per record row that parses back exactly.
+  const auto rows_of = [&](const fs::path& path, std::string& header) {
+    std::istringstream csv(read_text(path));
+    std::getline(csv, header);
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    while (std::getline(csv, line)) {
+      std::vector<double> values;
+      std::istringstream cells(line);
+      std::string cell;
+      while (std::getline(cells, cell, ',')) values.push_back(std::strtod(cell.c_str(), nullptr));
+      rows.push_back(values);
+    }
+    return rows;
+  };
+  std::string header;
+  const auto profile = rows_of(root_ / "with" / "velocity_profile.csv", header);
+  EXPECT_EQ(header, "time_s,station_m,n_m,u_along_m_s,u_normal_m_s,speed_m_s");
+  ASSERT_EQ(profile.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& r = record.velocity_profiles[i];
+    EXPECT_EQ(profile[i], (std::vector<double>{r.time, r.station, r.normal, r.velocity_along,
+                                               r.velocity_normal, r.speed}));
+  }
+  const auto interfaces = rows_of(root_ / "with" / "flow_interface.csv", header);
+  EXPECT_EQ(header,
+            "time_s,station_m,interface_height_m,surface_height_m,speed_threshold_m_s,samples");
+  ASSERT_EQ(interfaces.size(), 2u);
+  EXPECT_EQ(interfaces[0], (std::vector<double>{0.25, 0.1106, 0.00075, 0.0015, 0.007, 2.0}));
+  ASSERT_EQ(interfaces[1].size(), 6u);
+  EXPECT_TRUE(std::isnan(interfaces[1][2]));  // no sample in the strip: NaN heights
+  EXPECT_TRUE(std::isnan(interfaces[1][3]));
+  EXPECT_EQ(interfaces[1][5], 0.0);
+  const auto layer = rows_of(root_ / "with" / "flowing_layer.csv", header);
+  EXPECT_EQ(header, "time_s,s_m,interface_height_m,surface_height_m,samples");
+  ASSERT_EQ(layer.size(), 1u);
+  EXPECT_EQ(layer[0], (std::vector<double>{0.25, 0.0005, 0.01, 0.0495, 99.0}));
+}
+
 // ---------------------------------------------------------------------------------------------
 // summary.json
 

@@ -6,6 +6,9 @@
 //                        (ParaView 5.11 shows zero cells otherwise; design/ecosystem.md §5);
 //                        rewritten after every snapshot so an interrupted run still opens
 //   time_series.csv      time, front, E_k, E_g, E_m, mass
+//   velocity_profile.csv time, station, n, u_s, u_n, |u| at the station (only when the record has rows)
+//   flow_interface.csv   time, station, interface and surface height, threshold, samples (idem)
+//   flowing_layer.csv    time, s, interface and surface height, samples along the bed (idem)
 //   run.h5               time series and final profile as datasets, metadata as attributes
 // Metadata on every HDF5 file: code, code_version, git_sha, created_utc, command_line, model,
 // rheology, units_system = "SI", coordinates, case_toml (the effective case, variable-length).
@@ -49,7 +52,9 @@ class RunOutput {
   RunOutput& operator=(const RunOutput&) = delete;
 
   void write_snapshot(const Snapshot& snapshot);
-  // time_series.csv, run.h5 (time series, final profile, summary attributes).
+  // time_series.csv, velocity_profile.csv, flow_interface.csv and flowing_layer.csv (each when it
+  // has rows), run.h5
+  // (time series, final profile, summary attributes).
   void write_record(const RunRecord& record);
   const std::string& directory() const { return directory_; }
 

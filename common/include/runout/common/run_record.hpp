@@ -27,6 +27,41 @@ struct DepthProfile {
   std::vector<double> thickness;
 };
 
+// One point of a station velocity profile (velocity_profile.hpp; Liang & He 2014 Fig. 5), one
+// row of velocity_profile.csv: at `time`, a sample at bed-normal height n within the strip around
+// the station s_0 along the bed.
+struct VelocityProfileRow {
+  double time = 0.0;             // [s]
+  double station = 0.0;          // s_0 along the bed from the back wall [m]
+  double normal = 0.0;           // n above the bed [m]
+  double velocity_along = 0.0;   // u_s [m/s]
+  double velocity_normal = 0.0;  // u_n [m/s]
+  double speed = 0.0;            // |u| [m/s]
+};
+
+// The static/flowing interface at the station at one sampled time (velocity_profile.hpp), one row
+// of flow_interface.csv. With no sample in the strip (the flow has not arrived, or has left),
+// samples = 0 and the heights are NaN.
+struct FlowInterfaceRow {
+  double time = 0.0;              // [s]
+  double station = 0.0;           // s_0 [m]
+  double interface_height = 0.0;  // n below which |u| < speed_threshold [m]
+  double surface_height = 0.0;    // n of the highest sample [m]
+  double speed_threshold = 0.0;   // [m/s]
+  long samples = 0;
+};
+
+// The static/flowing interface along the bed at one sampled time (velocity_profile.hpp,
+// flowing_layer), one row of flowing_layer.csv per bin with material: the bed-normal thickness of
+// the flowing layer is surface_height - interface_height.
+struct FlowingLayerRow {
+  double time = 0.0;              // [s]
+  double along = 0.0;             // bin centre s along the bed [m]
+  double interface_height = 0.0;  // n below which |u| < the threshold of flow_interfaces [m]
+  double surface_height = 0.0;    // n of the highest sample of the bin [m]
+  long samples = 0;
+};
+
 struct RunSummary {
   std::string case_name;
   std::string model;               // "sph" | "savage_hutter"
@@ -50,6 +85,10 @@ struct RunRecord {
   RunSummary summary;
   std::vector<TimeSeriesRow> time_series;
   DepthProfile final_profile;
+  // Station profiles and interfaces (empty when the model does not report them).
+  std::vector<VelocityProfileRow> velocity_profiles;
+  std::vector<FlowInterfaceRow> flow_interfaces;
+  std::vector<FlowingLayerRow> flowing_layers;
 };
 
 }  // namespace runout::common

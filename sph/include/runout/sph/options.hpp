@@ -82,6 +82,20 @@ struct SphOptions {
   // energy E_m rises above E_m(0) by more than this fraction of the column's energy scale
   // (runout_metrics.hpp) is unstable and stops with a diagnosis (key: energy_growth_limit).
   double energy_growth_limit = 0.05;
+  // Station velocity profiles (Liang & He 2014 Fig. 5; station_profiles.hpp): positions and
+  // velocities are kept every profile_interval_s of simulated time, and at the end the profiles
+  // over the depth at the station and the static/flowing interface there are computed
+  // (velocity_profile.csv, flow_interface.csv). 0.02 s gives 15-25 profiles over the 0.3-0.5 s
+  // flow of Group A and costs one copy of the particle state per sample; 0: off.
+  double profile_interval = 0.02;   // [s] (key: profile_interval_s)
+  // Station s_0 along the bed [m]; 0: the paper's x = d_i + (d_inf - d_i)/3, along the bed
+  // s_0 = d_i/cos(theta) + (d_inf - d_i/cos(theta))/3 with d_inf of the final deposit
+  // (runout_metrics.hpp) (key: profile_station_m).
+  double profile_station = 0.0;
+  double profile_half_width = 0.0;  // [m] half-width of the sampling strip, 0: dx (key: profile_half_width_m)
+  // Speed below which a particle counts as static [m/s]; 0: 0.01 sqrt(g h_i), the choice
+  // documented in common/velocity_profile.hpp (key: profile_speed_threshold_m_s).
+  double profile_speed_threshold = 0.0;
 };
 
 SphOptions read_options(common::CaseDocument& document);
