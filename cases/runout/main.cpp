@@ -13,6 +13,9 @@
 // Exit status: 0 ok, 2 bad input (case file or option), 3 a run went unstable or failed.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "commands.hpp"
 #include "runout/common/case_document.hpp"
@@ -37,6 +40,15 @@ void add_case_options(CLI::App& command, runout::app::CommonOptions& options, bo
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // The ISPH step allocates and frees its large per-step arrays (neighbour lists, PPE triplets and
+  // matrix) every step. glibc serves blocks above its mmap threshold with fresh mmap/munmap pairs
+  // and trims the heap after each free, so every step paid for new zero pages: measured on the
+  // 4005-particle water dam break (benchmarks/README.md), the PPE assembly took 8.1 s of 20.5 s
+  // over 184 steps, and 1.1 s of 11.7 s with these two settings (freed memory is kept for reuse).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   CLI::App app{"runout: ISPH and Savage–Hutter runout of dry granular collapses"};
   app.set_version_flag("--version", std::string(runout::code_version) + " (" + runout::git_revision + ")");
   app.require_subcommand(1);

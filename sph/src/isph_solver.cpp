@@ -338,6 +338,12 @@ StepStatistics IsphSolver::step(double dt) {
       if (free_surface_[a] &&
           density_star[a] > (1.0 + options_.free_surface_max_compression) * reference_density_)
         free_surface_[a] = 0;
+  // A dilute particle (fragment, splash, cavity roof) is free surface (SphOptions::
+  // free_surface_min_density_ratio; Koshizuka & Oka 1996's number-density test).
+  if (options_.free_surface_min_density_ratio > 0.0)
+    for (std::size_t a = 0; a < nf; ++a)
+      if (density_star[a] < options_.free_surface_min_density_ratio * reference_density_)
+        free_surface_[a] = 1;
 
   PpeInput ppe;
   ppe.points = &points_star;

@@ -69,6 +69,9 @@ SphOptions read_options(common::CaseDocument& document) {
       s.number("free_surface_threshold", o.free_surface_threshold, Range::open(0.0, 2.0), "-");
   o.free_surface_max_compression = s.number(
       "free_surface_max_compression", o.free_surface_max_compression, Range::non_negative(), "-");
+  o.free_surface_min_density_ratio =
+      s.number("free_surface_min_density_ratio", o.free_surface_min_density_ratio,
+               Range{0.0, 1.0, true, false}, "-");
   o.free_surface_cone_deg =
       s.number("free_surface_cone_deg", o.free_surface_cone_deg, Range::open(0.0, 90.0), "deg");
   o.surface_pressure_layers =
@@ -80,6 +83,7 @@ SphOptions read_options(common::CaseDocument& document) {
                               " layers (the kernel support, design/numerics.md §1.8)",
            std::to_string(o.wall_layers));
   o.channel_length = s.number("channel_length_m", o.channel_length, Range::non_negative(), "m");
+  o.closed_channel = s.boolean("closed_channel", o.closed_channel);
   o.regularising_length2 =
       s.number("ppe_epsilon2_over_h2", o.regularising_length2, Range::open(0.0, 1.0), "-");
   o.viscosity_ratio_cap =

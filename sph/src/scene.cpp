@@ -83,8 +83,13 @@ Scene build_collapse_scene(const common::CaseSpec& spec, const SphOptions& optio
   scene.planes.has_left = true;
   scene.planes.left_x = 0.0;
   scene.planes.bed_x_max = length;
-  add_walls(scene, options.wall_layers, 1.5 * top + 4.0 * options.h_over_dx * dx);
-  scene.channel_end = length - 2.0 * options.h_over_dx * dx;  // keep a full kernel of bed
+  scene.planes.has_right = options.closed_channel;  // end wall of a closed tank
+  scene.planes.right_x = length;
+  // A closed tank's end wall is as high as the run-up of the column (twice its height).
+  add_walls(scene, options.wall_layers,
+            (options.closed_channel ? 2.0 : 1.5) * top + 4.0 * options.h_over_dx * dx);
+  scene.channel_end = options.closed_channel ? 1e300
+                                             : length - 2.0 * options.h_over_dx * dx;  // keep a full kernel of bed
   const double h = options.h_over_dx * dx;
   scene.x_min = -options.wall_layers * dx - 2.0 * h;
   scene.x_max = length + 10.0 * h;

@@ -39,6 +39,23 @@ TEST(SphOptions, ReadsWaterKeys) {
   document.reject_unknown_keys();
 }
 
+TEST(SphOptions, ReadsClosedTankKeysAndRejectsADensityRatioOfOne) {
+  auto document = CaseDocument::from_string(
+      "[sph]\nspacing_m = 0.0225\nclosed_channel = true\nfree_surface_min_density_ratio = 0.8\n",
+      "tank.toml");
+  const SphOptions o = read_options(document);
+  EXPECT_TRUE(o.closed_channel);
+  EXPECT_DOUBLE_EQ(o.free_surface_min_density_ratio, 0.8);
+  document.reject_unknown_keys();
+  auto plain = CaseDocument::from_string("[sph]\nspacing_m = 1e-3\n", "d.toml");
+  const SphOptions defaults = read_options(plain);
+  EXPECT_FALSE(defaults.closed_channel);
+  EXPECT_EQ(defaults.free_surface_min_density_ratio, 0.0);  // off
+  // rho* < 1 x rho_0 would put every particle of a lattice at rest on the free surface.
+  auto one = CaseDocument::from_string("[sph]\nspacing_m = 1e-3\nfree_surface_min_density_ratio = 1.0\n", "e.toml");
+  EXPECT_THROW(read_options(one), CaseError);
+}
+
 TEST(SphOptions, RejectsMissingSpacingBadChoiceAndThinWalls) {
   auto missing = CaseDocument::from_string("[sph]\nh_over_dx = 1.3\n", "a.toml");
   EXPECT_THROW(read_options(missing), CaseError);

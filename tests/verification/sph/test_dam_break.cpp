@@ -89,3 +89,77 @@ TEST(DamBreak, WaterFrontSpeedBetweenMartinMoyceAndRitter) {
   EXPECT_GT(speed, 1.26);  // Martin & Moyce 1952, a = 1.125 in (see the header)
   EXPECT_LT(speed, 2.0);   // Ritter 1892
 }
+
+// The closed tank of PySPH's dam_break_2d (Gomez-Gesteira et al. 2010, J. Hydraul. Res. 48): a
+// column a x H = 1 m x 2 m (here 30 x 60 particles, dx = 1/30 m) against the back wall of a
+// 4 m tank, to t = 1 s: the front hits the far wall and runs up it, the flow overturns and
+// entrains air. Numerics of cases/tutorials/t02_water_dam_break (the water options above plus
+// p = 0 below 0.8 rho_0, SphOptions::free_surface_min_density_ratio). Measured without that
+// option: the roof of the entrained cavity, seen as interior, is sucked together by the density
+// source and the PPE fails at t = 0.985 s here (after a collapse of dt) and at t = 0.85-0.93 s
+// at dx = 0.0225 m; at dx = 0.05 m the run survives either way.
+//
+// Asserted:
+//  - the run reaches t = 1 s and E_m stays below 1.05 E_m(0) (no energy is created: the
+//    equations conserve it, a failing run multiplies it);
+//  - the front reaches the far wall (x_f >= 4 m - dx/2) after Ritter's ideal front, which leaves
+//    x = a at 2 sqrt(g H) (t = (4 - a)/(2 sqrt(g H)) = 0.337 s), and before the slower n^2 = 2
+//    experiment of Martin & Moyce 1952 (Fig. 3, a = 1.125 in, as digitised in
+//    pysph/examples/db_exp_data.py: Z = x/a = 3.728 at T = t sqrt(2g/a) = 2.95 and 4.528 at 3.598;
+//    Z = 4 at T = 3.17 by linear interpolation, t = 3.17/sqrt(2g/a) = 0.716 s).
+TEST(DamBreak, ClosedTankToOneSecondFrontArrivesBetweenRitterAndMartinMoyce) {
+  const double width = 1.0, height = 2.0, tank = 4.0, dx = 1.0 / 30.0, g = 9.81;  // a, H, L [m]
+  Scene scene;
+  scene.spacing = dx;
+  scene.bulk_density = 1000.0;
+  scene.gravity = {0.0, -g};
+  scene.height_scale = height;
+  add_lattice_block(scene.fluid, 0.0, width, 0.0, height, dx);
+  scene.planes.has_bed = true;
+  scene.planes.has_left = true;
+  scene.planes.left_x = 0.0;
+  scene.planes.has_right = true;
+  scene.planes.right_x = tank;
+  scene.planes.bed_x_max = tank;
+  add_walls(scene, 3, 2.0 * height);
+  scene.x_min = -0.2;
+  scene.x_max = tank + 0.2;
+  scene.y_min = -3.0 * dx;
+  scene.y_max = 10.0 * height;
+
+  SphOptions options;
+  options.spacing = dx;
+  options.ppe_source = PpeSourceKind::mixed;
+  options.pressure_gradient = PressureGradientKind::mirrored_difference;
+  options.shifting = true;
+  options.free_surface_max_compression = 1e-9;
+  options.free_surface_min_density_ratio = 0.8;
+  options.cfl = 0.25;
+  options.ppe_rtol = 1e-4;
+  IsphSolver solver(scene, scenes::water(0.0), rh::RheologyKind::newtonian, options);
+  solver.set_hydrostatic_pressure();
+  auto mechanical = [&]() {
+    const Energies e = energies(solver.positions(), solver.velocities(), solver.particle_mass(), g, 0.0);
+    return e.kinetic + e.potential;
+  };
+  const double initial_energy = mechanical(), end_time = 1.0;
+  double largest_energy = initial_energy, arrival = -1.0;
+  while (solver.time() < end_time * (1.0 - 1e-12)) {
+    double dt = solver.stable_time_step();
+    if (solver.time() + dt > end_time) dt = end_time - solver.time();
+    else if (solver.time() + 1.5 * dt > end_time) dt = 0.5 * (end_time - solver.time());
+    ASSERT_NO_THROW(solver.step(dt)) << "t = " << solver.time() << " s";
+    largest_energy = std::max(largest_energy, mechanical());
+    double front = 0.0;
+    for (const Vec2& p : solver.positions()) front = std::max(front, p.x);
+    if (arrival < 0.0 && front >= tank - 0.5 * dx) arrival = solver.time();
+  }
+  std::printf("closed tank: %zu particles, %ld steps to t = %.3f s, front at the far wall at t = %.3f s, "
+              "max E_m/E_m(0) - 1 = %.3g, E_m(1 s)/E_m(0) = %.3f, wall contacts %ld\n",
+              solver.positions().size(), solver.steps(), solver.time(), arrival,
+              largest_energy / initial_energy - 1.0, mechanical() / initial_energy, solver.wall_contacts());
+  EXPECT_LT(largest_energy, 1.05 * initial_energy);
+  EXPECT_GT(arrival, (tank - width) / (2.0 * std::sqrt(g * height)));  // Ritter 1892
+  EXPECT_GT(arrival, 0.0);
+  EXPECT_LT(arrival, 0.716);  // Martin & Moyce 1952, a = 1.125 in (see the header)
+}

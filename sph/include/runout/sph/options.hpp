@@ -62,6 +62,12 @@ struct SphOptions {
   // If > 0: a particle with rho* > (1 + this) rho_0 is never free surface; 0: off (default)
   // (key: free_surface_max_compression).
   double free_surface_max_compression = 0.0;
+  // If > 0: a fluid particle with rho* < this x rho_0 is free surface as well (the number-density
+  // criterion of MPS, Koshizuka & Oka 1996, Nucl. Sci. Eng. 123, beta = 0.97 there): fragments,
+  // splashes and the roof of an entrained air cavity, which the geometric test sees as interior,
+  // then get p = 0 instead of the suction a density source asks for; 0: off (default)
+  // (key: free_surface_min_density_ratio, [0, 1)).
+  double free_surface_min_density_ratio = 0.0;
   double free_surface_cone_deg = 45.0;  // half-angle of the cone test, eq. (27) (key: free_surface_cone_deg)
   // Confining pressure of free-surface particles in the rheology, in layers of rho_0 |g| dx
   // (0.5: the overburden at the centre of the top layer; 0: the paper's p = 0) (key: surface_pressure_layers).
@@ -69,6 +75,9 @@ struct SphOptions {
   bool shifting = false;            // Lind et al. 2012 particle shifting, shifting.hpp (key: shifting)
   int wall_layers = 3;              // dummy layers, must cover 2h (key: wall_layers)
   double channel_length = 0.0;      // [m] along the bed, 0: default of scene.cpp (key: channel_length_m)
+  // A wall perpendicular to the bed at the channel end (a closed tank, e.g. the water dam break
+  // of PySPH's dam_break_2d): the front then stays in the domain (key: closed_channel).
+  bool closed_channel = false;
   double regularising_length2 = 0.01;  // eta^2 / h^2 of eq. (18) (epsilon^2 here) (key: ppe_epsilon2_over_h2)
   // eta_eff is capped at this ratio times the grid viscosity rho_0 h sqrt(g h), so that the
   // conditioning of the implicit viscous solve stays bounded (key: viscosity_ratio_cap).
