@@ -1,15 +1,23 @@
-// runout benchmark sh|sph|all [--cases DIR]
+// runout benchmark sh|sph|all [--cases DIR] [--threads 1,2]
 //
 // Speed figures (never asserted in tests; the issue targets are printed next to them):
 //   sh : the planar a = 2 collapse (Group A, d_i = 0.083 m, h_i = 0.166 m) with 1000 cells to rest,
 //        target < 0.2 s wall on one core; every Group A, C and D case with both rheologies at the
 //        case resolution, target < 5 s together.
 //   sph: the 4150-particle a = 0.6 collapse (Group A, dx = 1 mm, Mohr–Coulomb) to rest, target
-//        < 20 s wall on the 2-core machine: particle-steps per second, pressure-solver iterations
-//        per step and the split of time between the solver phases (the solver's counters).
+//        < 20 s wall on the 2-core machine: particle-steps per second, PPE and viscous iterations
+//        per step and the split of time between the solver phases (the solver's counters), once
+//        per OpenMP thread count of --threads (omp_set_num_threads), with the speed-up against the
+//        first count and the load average before each run (the machine is shared); then the
+//        axisymmetric Group B a = 0.6 column against the planar one per particle-step over the
+//        first 0.05 s, target at most 2x (issue #4).
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 
@@ -81,26 +89,95 @@ void benchmark_sh(const fs::path& cases) {
   std::printf("  Groups A, C, D: %d runs, total wall %.3f s (target < 5 s)\n", runs, total);
 }
 
-void benchmark_sph(const fs::path& cases) {
+double counter(const common::RunSummary& summary, const std::string& name) {
+  const auto it = summary.counters.find(name);
+  return it == summary.counters.end() ? 0.0 : it->second;
+}
+
+double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+void benchmark_sph(const fs::path& cases, std::vector<int> threads) {
   std::printf("ISPH benchmark\n");
+  if (threads.empty()) threads.push_back(omp_get_max_threads());
   const std::string shallow = (cases / "group_a" / "a0.6.toml").string();
-  const auto start = std::chrono::steady_clock::now();
-  const auto record = timed_run(Model::sph, RheologyKind::coulomb, shallow, {"sph.spacing_m=0.001"});
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double particle_steps = static_cast<double>(record.summary.resolution) * static_cast<double>(record.summary.steps);
-  std::printf("  a = 0.6, dx = 1 mm, coulomb: %ld particles, %ld steps, %s at t = %.3f s, wall %.2f s "
-              "(target < 20 s), %.3g particle-steps/s\n",
-              record.summary.resolution, record.summary.steps, record.summary.stopped ? "at rest" : "NOT at rest",
-              record.summary.stop_time.value_or(record.summary.end_time), wall, particle_steps / wall);
-  print_counters(record.summary);
+  double first_rate = 0.0;
+  for (const int count : threads) {
+    omp_set_num_threads(count);
+    double load[3] = {0.0, 0.0, 0.0};
+    getloadavg(load, 3);
+    const double cpu_start = process_cpu_seconds();
+    const auto start = std::chrono::steady_clock::now();
+    const auto record = timed_run(Model::sph, RheologyKind::coulomb, shallow, {"sph.spacing_m=0.001"});
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu = process_cpu_seconds() - cpu_start;
+    const common::RunSummary& summary = record.summary;
+    const double steps = static_cast<double>(summary.steps);
+    const double particle_steps = static_cast<double>(summary.resolution) * steps;
+    const double rate = particle_steps / wall;
+    if (first_rate == 0.0) first_rate = rate;
+    std::printf("  a = 0.6, dx = 1 mm, coulomb, %d thread%s (load average %.2f before): %ld particles, %ld steps, "
+                "%s at t = %.3f s, runout %.5f m, wall %.2f s (target < 20 s), cpu %.2f s, %.3g particle-steps/s "
+                "(x%.2f against %d thread%s)\n",
+                count, count == 1 ? "" : "s", load[0], summary.resolution, summary.steps,
+                summary.stopped ? "at rest" : "NOT at rest", summary.stop_time.value_or(summary.end_time),
+                summary.runout, wall, cpu, rate, rate / first_rate, threads.front(), threads.front() == 1 ? "" : "s");
+    std::printf("    iterations per step: PPE %.1f, viscous %.1f (both components)\n",
+                counter(summary, "ppe_iterations_mean"), steps > 0.0 ? counter(summary, "viscous_iterations_total") / steps : 0.0);
+    double timed = 0.0;
+    for (const auto& [name, value] : summary.counters)
+      if (name.size() > 8 && name.compare(name.size() - 8, 8, "_seconds") == 0) timed += value;
+    std::printf("    time split:");
+    for (const auto& [name, value] : summary.counters)
+      if (name.size() > 8 && name.compare(name.size() - 8, 8, "_seconds") == 0)
+        std::printf(" %s %.2f s (%.0f %%)", name.substr(0, name.size() - 8).c_str(), value,
+                    timed > 0.0 ? 100.0 * value / timed : 0.0);
+    std::printf(", untimed %.2f s\n", wall - timed);
+    print_counters(summary);
+  }
+}
+
+// Axisymmetric against planar cost per particle-step (issue #4 target: at most 2x): the Group B
+// a = 0.6 column at its case resolution and the Group A a = 0.6 column at dx = 1 mm, both
+// Mohr–Coulomb over the same 0.05 s of the collapse, back to back on `threads` threads.
+void benchmark_axisymmetric_cost(const fs::path& cases, int threads) {
+  omp_set_num_threads(threads);
+  std::printf("ISPH axisymmetric against planar cost per particle-step (%d thread%s, t = 0 .. 0.05 s)\n",
+              threads, threads == 1 ? "" : "s");
+  double cost[2] = {0.0, 0.0};
+  const std::string paths[2] = {(cases / "group_a" / "a0.6.toml").string(),
+                                (cases / "group_b" / "a0.6.toml").string()};
+  const char* names[2] = {"planar group A a = 0.6, dx = 1 mm", "axisymmetric group B a = 0.6 (case dx)"};
+  for (int k = 0; k < 2; ++k) {
+    double load[3] = {0.0, 0.0, 0.0};
+    getloadavg(load, 3);
+    std::vector<std::string> overrides = {"run.end_time_s=0.05", "run.write_fields=false"};
+    if (k == 0) overrides.push_back("sph.spacing_m=0.001");
+    const auto start = std::chrono::steady_clock::now();
+    const auto record = timed_run(Model::sph, RheologyKind::coulomb, paths[k], overrides);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double particle_steps =
+        static_cast<double>(record.summary.resolution) * static_cast<double>(record.summary.steps);
+    cost[k] = wall / particle_steps;
+    const double steps = static_cast<double>(record.summary.steps);
+    std::printf("  %-40s %ld particles, %ld steps, wall %.2f s, %.3g particle-steps/s, PPE %.1f and "
+                "viscous %.1f iterations per step (load average %.2f before)\n",
+                names[k], record.summary.resolution, record.summary.steps, wall, 1.0 / cost[k],
+                counter(record.summary, "ppe_iterations_mean"),
+                steps > 0.0 ? counter(record.summary, "viscous_iterations_total") / steps : 0.0, load[0]);
+  }
+  std::printf("  axisymmetric / planar cost per particle-step: %.2f (target <= 2)\n", cost[1] / cost[0]);
 }
 
 }  // namespace
 
-int benchmark_command(const std::string& which, const std::string& cases_directory, bool /*quiet*/) {
+int benchmark_command(const std::string& which, const std::string& cases_directory, bool /*quiet*/,
+                      const std::vector<int>& threads) {
   const fs::path cases(cases_directory);
   if (which == "sh" || which == "all") benchmark_sh(cases);
-  if (which == "sph" || which == "all") benchmark_sph(cases);
+  if (which == "sph" || which == "all") {
+    benchmark_sph(cases, threads);
+    benchmark_axisymmetric_cost(cases, threads.empty() ? omp_get_max_threads() : threads.front());
+  }
   return 0;
 }
 

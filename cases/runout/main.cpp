@@ -6,6 +6,7 @@
 //   build/runout check CASE.toml                                             # validate, print effective case
 //   build/runout study convergence CASE.toml --model sh                      # error against run time
 //   build/runout benchmark sh                                                # speed figures
+//   build/runout benchmark sph --threads 1,2                                 # thread scaling
 //
 // Description: an incompressible SPH model (Liang & He 2014, J. Mountain Sci. 11(6)) and a
 // Savage–Hutter depth-averaged model (finite volumes, SUNDIALS ARKODE) of the same case file,
@@ -77,6 +78,11 @@ int main(int argc, char** argv) {
   bool benchmark_quiet = true;
   benchmark->add_option("which", which, "sh | sph | all")->check(CLI::IsMember({"sh", "sph", "all"}));
   benchmark->add_option("--cases", cases_directory, "directory of the Group case files")->capture_default_str();
+  std::vector<int> benchmark_threads;
+  benchmark->add_option("--threads", benchmark_threads,
+                        "OpenMP thread counts of the sph benchmark, e.g. 1,2 (default: OMP_NUM_THREADS)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -89,7 +95,7 @@ int main(int argc, char** argv) {
     if (*run) return runout::app::run_command(options);
     if (*check) return runout::app::check_command(options);
     if (*convergence) return runout::app::study_convergence_command(options, ladders);
-    if (*benchmark) return runout::app::benchmark_command(which, cases_directory, benchmark_quiet);
+    if (*benchmark) return runout::app::benchmark_command(which, cases_directory, benchmark_quiet, benchmark_threads);
   } catch (const runout::common::CaseError& error) {
     std::cerr << "runout: " << error.what() << "\n";
     return 2;

@@ -47,7 +47,13 @@ void print_runout_table(std::ostream& out, const common::CaseSpec& spec,
     print_row(out, run.model, run.rheology, run.runout, run.final_spread, run.final_height, run.b, stop,
               std::to_string(run.resolution) + " " + run.resolution_unit, format("%.2f", run.wall_time), d);
   }
-  if (const auto experiment = experimental_deposit(spec)) {
+  // The Lube et al. scaling laws are for dry granular collapses: no row for a table of
+  // Newtonian runs only (a water dam break).
+  bool any_granular = runs.empty();
+  for (const auto& run : runs) any_granular = any_granular || run.rheology != "newtonian";
+  if (!any_granular) {
+    out << "  experiment: none (the granular scaling laws do not apply to a newtonian fluid)\n";
+  } else if (const auto experiment = experimental_deposit(spec)) {
     const double spread = experiment->runout + d / std::cos(spec.slope_rad());
     print_row(out, "experiment", "-", experiment->runout, spread, experiment->final_height,
               spread * spread / (d * experiment->final_height), "-", "-", "-", d);

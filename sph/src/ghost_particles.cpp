@@ -2,7 +2,8 @@
 
 #include "runout/sph/ghost_particles.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
+#include "runout/sph/aggregation_cg.hpp"
+
 #include <Eigen/SparseCore>
 #include <algorithm>
 
@@ -95,17 +96,16 @@ LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
     for (const auto& row : rows) triplets.insert(triplets.end(), row.begin(), row.end());
     SpMat matrix(static_cast<long>(n), static_cast<long>(n));
     matrix.setFromTriplets(triplets.begin(), triplets.end());  // duplicates (own ghost) summed
-    Eigen::BiCGSTAB<SpMat, Eigen::DiagonalPreconditioner<double>> solver;
-    solver.setTolerance(rtol);
-    solver.setMaxIterations(max_iterations);
-    solver.compute(matrix);
     Eigen::VectorXd rhs(static_cast<long>(n));
     for (std::size_t a = 0; a < n; ++a)
       rhs[static_cast<long>(a)] = component == 0 ? velocity[a].x : velocity[a].y;
-    const Eigen::VectorXd solution = solver.solveWithGuess(rhs, rhs);
-    report.iterations += solver.iterations();
-    report.error = std::max(report.error, solver.error());
-    if (solver.info() != Eigen::Success) report.success = false;
+    // Two-level preconditioned BiCGSTAB (aggregation_cg.hpp) from a zero guess (a guess v^dagger
+    // starts with the large residual dt L v^dagger where eta is capped: measured, numerics §1.5).
+    Eigen::VectorXd solution = Eigen::VectorXd::Zero(static_cast<long>(n));
+    const CgReport solve = solve_general(matrix, rhs, solution, rtol, max_iterations);
+    report.iterations += solve.iterations;
+    report.error = std::max(report.error, solve.error);
+    if (!solve.success) report.success = false;
     for (std::size_t a = 0; a < n; ++a) {
       if (component == 0) velocity[a].x = solution[static_cast<long>(a)];
       else velocity[a].y = solution[static_cast<long>(a)];

@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <omp.h>
+
 namespace runout::sph {
 
 NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t first_target,
@@ -71,28 +73,34 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t first
     std::sort(out.begin(), out.end());
   };
 
-  // Pass 1: counts; pass 2: fill. Both gather per target, so no shared writes.
+  // One gather per target: each thread gathers a contiguous block of targets into its own
+  // buffer (counts per target), then, once all offsets are known, copies its block into place.
+  // The list is the same for any number of threads (ascending index within each target).
   const long n = static_cast<long>(target_count);
+  std::vector<std::vector<std::size_t>> blocks;
 #pragma omp parallel
   {
+#pragma omp single
+    blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    std::vector<std::size_t>& block = blocks[static_cast<std::size_t>(omp_get_thread_num())];
+    block.reserve(static_cast<std::size_t>(n / omp_get_num_threads() + 1) * 32);
     std::vector<std::size_t> buffer;
+    long block_first = -1;
 #pragma omp for schedule(static)
     for (long t = 0; t < n; ++t) {
+      if (block_first < 0) block_first = t;
       gather(first_target + static_cast<std::size_t>(t), buffer);
       list.offsets[static_cast<std::size_t>(t) + 1] = buffer.size();
+      block.insert(block.end(), buffer.begin(), buffer.end());
     }
-  }
-  for (std::size_t t = 0; t < target_count; ++t) list.offsets[t + 1] += list.offsets[t];
-  list.indices.resize(list.offsets[target_count]);
-#pragma omp parallel
-  {
-    std::vector<std::size_t> buffer;
-#pragma omp for schedule(static)
-    for (long t = 0; t < n; ++t) {
-      gather(first_target + static_cast<std::size_t>(t), buffer);
-      std::copy(buffer.begin(), buffer.end(),
-                list.indices.begin() + static_cast<long>(list.offsets[static_cast<std::size_t>(t)]));
+#pragma omp single
+    {
+      for (std::size_t t = 0; t < target_count; ++t) list.offsets[t + 1] += list.offsets[t];
+      list.indices.resize(list.offsets[target_count]);
     }
+    if (block_first >= 0)
+      std::copy(block.begin(), block.end(),
+                list.indices.begin() + static_cast<long>(list.offsets[static_cast<std::size_t>(block_first)]));
   }
   return list;
 }

@@ -2,9 +2,10 @@
 
 #include "runout/sph/predictor.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <algorithm>
+
+#include "runout/sph/aggregation_cg.hpp"
 
 namespace runout::sph {
 
@@ -84,25 +85,22 @@ LinearSolveReport implicit_viscous_step(const std::vector<Vec2>& points,
   SpMat matrix(static_cast<long>(n), static_cast<long>(n));
   matrix.setFromTriplets(triplets.begin(), triplets.end());
 
-  Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
-                           Eigen::DiagonalPreconditioner<double>> cg;
-  cg.setTolerance(rtol);
-  cg.setMaxIterations(max_iterations);
-  cg.compute(matrix);
-  for (int component = 0; component < 2; ++component) {
-    Eigen::VectorXd rhs(static_cast<long>(n)), guess(static_cast<long>(n));
-    for (std::size_t a = 0; a < n; ++a)
-      rhs[static_cast<long>(a)] = component == 0 ? velocity[a].x : velocity[a].y;
-    guess = rhs;
-    Eigen::VectorXd solution = cg.solveWithGuess(rhs, guess);
-    report.iterations += cg.iterations();
-    report.error = std::max(report.error, cg.error());
-    if (cg.info() != Eigen::Success) report.success = false;
-    for (std::size_t a = 0; a < n; ++a) {
-      if (component == 0) velocity[a].x = solution[static_cast<long>(a)];
-      else velocity[a].y = solution[static_cast<long>(a)];
-    }
+  // Both components in one two-level aggregation CG (aggregation_cg.hpp): they share the matrix,
+  // its preconditioner and every sparse product. Initial guess 0, not v^dagger: the residual of
+  // v^dagger, -dt L_eta v^dagger, is large in the stiff (capped-eta) regions, and the zero guess
+  // measured fewer iterations (design/numerics.md §1.5).
+  Eigen::MatrixXd rhs(static_cast<long>(n), 2);
+  for (std::size_t a = 0; a < n; ++a) {
+    rhs(static_cast<long>(a), 0) = velocity[a].x;
+    rhs(static_cast<long>(a), 1) = velocity[a].y;
   }
+  Eigen::MatrixXd solution = Eigen::MatrixXd::Zero(static_cast<long>(n), 2);
+  const CgReport cg = solve_spd(matrix, rhs, solution, rtol, max_iterations);
+  report.iterations = cg.iterations;
+  report.error = cg.error;
+  report.success = cg.success;
+  for (std::size_t a = 0; a < n; ++a)
+    velocity[a] = {solution(static_cast<long>(a), 0), solution(static_cast<long>(a), 1)};
   return report;
 }
 

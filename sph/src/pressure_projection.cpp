@@ -2,6 +2,7 @@
 
 #include "runout/sph/pressure_projection.hpp"
 
+#include "runout/sph/aggregation_cg.hpp"
 #include "runout/sph/stress.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -196,24 +197,20 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
   const auto assembled = std::chrono::steady_clock::now();
   Eigen::VectorXd solution;
   if (in.planar_mass) {
-    Eigen::BiCGSTAB<SpMat, Eigen::DiagonalPreconditioner<double>> bicgstab;
-    bicgstab.setTolerance(in.rtol);
-    bicgstab.setMaxIterations(in.max_iterations);
-    bicgstab.compute(matrix);
-    solution = bicgstab.solveWithGuess(rhs, guess);
-    report.iterations = bicgstab.iterations();
-    report.error = bicgstab.error();
-    report.success = bicgstab.info() == Eigen::Success;
+    // Axisymmetric, non-symmetric: two-level BiCGSTAB (aggregation_cg.hpp), warm-started.
+    solution = guess;
+    const CgReport bicgstab = solve_general(matrix, rhs, solution, in.rtol, in.max_iterations);
+    report.iterations = bicgstab.iterations;
+    report.error = bicgstab.error;
+    report.success = bicgstab.success;
   } else {
-    Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
-                             Eigen::DiagonalPreconditioner<double>> cg;
-    cg.setTolerance(in.rtol);
-    cg.setMaxIterations(in.max_iterations);
-    cg.compute(matrix);
-    solution = cg.solveWithGuess(rhs, guess);
-    report.iterations = cg.iterations();
-    report.error = cg.error();
-    report.success = cg.info() == Eigen::Success;
+    // Two-level aggregation CG (aggregation_cg.hpp), warm-started from the previous pressure.
+    Eigen::MatrixXd x = guess;
+    const CgReport cg = solve_spd(matrix, rhs, x, in.rtol, in.max_iterations);
+    solution = x.col(0);
+    report.iterations = cg.iterations;
+    report.error = cg.error;
+    report.success = cg.success;
   }
   const auto solved = std::chrono::steady_clock::now();
   report.assembly_seconds = std::chrono::duration<double>(assembled - start).count();

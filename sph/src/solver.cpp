@@ -74,7 +74,7 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
   const bool axisymmetric = spec.geometry == common::Geometry::axisymmetric;
   if (axisymmetric)
     out << "sph: axisymmetric ISPH in (r, z): ring masses, axis ghosts with signed radius, hoop "
-           "terms, r-weighted PPE (BiCGSTAB + Jacobi); "
+           "terms, r-weighted PPE (BiCGSTAB + two-level aggregation); "
            "energies and mass of the whole body\n";
   else
     out << "sph: planar ISPH (Liang & He 2014), slope-aligned coordinates, slope "
@@ -87,7 +87,8 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
       << "sph: predictor " << to_string(options.predictor) << ", stress gradient "
       << to_string(options.stress_gradient) << "\n"
       << "sph: PPE eq. (18), source " << to_string(resolved_source(options.ppe_source, rheology))
-      << (axisymmetric ? ", BiCGSTAB + Jacobi" : ", CG + Jacobi") << ", rtol " << options.ppe_rtol
+      << (axisymmetric ? ", BiCGSTAB + two-level aggregation" : ", CG + two-level aggregation") << ", rtol "
+      << options.ppe_rtol
       << ", mirrored walls (Neumann " << to_string(options.wall_neumann) << "), pressure gradient "
       << to_string(options.pressure_gradient)
       << (options.pressure_gradient == PressureGradientKind::symmetric

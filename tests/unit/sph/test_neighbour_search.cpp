@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
 #include <random>
 #include <vector>
 
@@ -16,6 +17,9 @@ TEST(NeighbourSearch, MatchesBruteForce) {
   for (auto& p : points) p = {u(generator), 0.4 * u(generator)};
   const double radius = 0.05;
   const std::size_t first = 100, count = 900;
+  const int saved = omp_get_max_threads();
+  for (int threads = 1; threads <= 3; ++threads) {  // one gather per target, blocks per thread
+  omp_set_num_threads(threads);
   const auto list = runout::sph::find_neighbours(points, first, count, radius);
   for (std::size_t t = first; t < first + count; ++t) {
     std::vector<std::size_t> expected;
@@ -26,6 +30,8 @@ TEST(NeighbourSearch, MatchesBruteForce) {
     }
     const std::vector<std::size_t> found(list.indices.begin() + static_cast<long>(list.begin(t)),
                                          list.indices.begin() + static_cast<long>(list.end(t)));
-    ASSERT_EQ(found, expected) << "target " << t;  // sorted ascending, self excluded
+    ASSERT_EQ(found, expected) << "target " << t << ", " << threads << " threads";  // sorted ascending, self excluded
   }
+  }
+  omp_set_num_threads(saved);
 }

@@ -51,8 +51,9 @@ struct GhostLayout {
 
 // The semi-implicit viscous step with ghosts, in place on velocity[0, fluid_count):
 // (I - dt L_eta [+ dt H]) v = v^dagger. planar_mass and density per real point (ghosts: the
-// parent's; dummies: rho_0 dx^2 and rho_0), viscosity per fluid particle. BiCGSTAB + Jacobi per
-// component (axis ghosts make the matrix non-symmetric); the iterations of both are summed.
+// parent's; dummies: rho_0 dx^2 and rho_0), viscosity per fluid particle. Two-level BiCGSTAB per
+// component (aggregation_cg.hpp; axis ghosts make the matrix non-symmetric); the iterations of
+// both are summed.
 LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
                                        const NeighbourList& neighbours, const GhostLayout& layout,
                                        std::size_t real_count,

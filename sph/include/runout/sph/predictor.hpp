@@ -10,8 +10,9 @@
 // Semi-implicit (option c of numerics.md §1.11), frozen eta from the start of the step, Morris,
 // Fox & Zhu 1997 (JCP 136) operator:
 //   (L_eta v)_a = sum_b m_b (eta_a + eta_b)/(rho_a rho_b) F_ab/(r_ab^2 + eps^2) (v_a - v_b),
-//   F_ab = x_ab . grad_a W_ab,   solve (I - dt L_eta) v^{n+1} = v^dagger per component by CG
-// (the matrix is symmetric for equal masses and SPD); wall dummies have v = 0 and eta_b = eta_a.
+//   F_ab = x_ab . grad_a W_ab,   solve (I - dt L_eta) v^{n+1} = v^dagger for both components in
+// one two-level aggregation CG (aggregation_cg.hpp; the matrix is symmetric for equal masses and
+// SPD), from a zero initial guess; wall dummies have v = 0 and eta_b = eta_a.
 // The Morris form drops div(eta grad v^T), non-zero where eta varies (documented limitation).
 
 #include <cstddef>

@@ -10,8 +10,9 @@
 // virtual particles mirroring the fluid across each wall plane and across the corners (double
 // mirror) which carry the parent's pressure and density; their coupling is written into the
 // parent's column, so the matrix is exactly symmetric for equal masses and -A is SPD: it is
-// solved with Eigen's ConjugateGradient<Lower|Upper, Jacobi> on -A with an explicit tolerance,
-// warm-started from the previous pressure; info() is checked by the caller every step.
+// solved by CG on -A with the two-level aggregation preconditioner (aggregation_cg.hpp) and an
+// explicit tolerance, warm-started from the previous pressure; success is checked by the caller
+// every step.
 //
 // Corrector, eq. (15): dv_a,2 = -dt sum_b m_b (p_b/rho_b^2 + p_a/rho_a^2) grad_a W*_ab over
 // fluid and wall dummies. The paper does not say which pressure dummies carry; here it is
@@ -85,7 +86,7 @@ struct PpeInput {
   // Axisymmetric form (axisymmetric.hpp, numerics.md §2.2): the planar mass mu_b = m_b / r_b per
   // fluid particle (a mirror takes its parent's) replaces `mass`, each pair is weighted by
   // w_ab = (r_a + r_b)/(2 r_a) with the signed radius r = x of the points (the axis mirrors at
-  // -r), and the matrix, no longer symmetric, is solved by BiCGSTAB + Jacobi. nullptr: planar.
+  // -r), and the matrix, no longer symmetric, is solved by two-level BiCGSTAB. nullptr: planar.
   const std::vector<double>* planar_mass = nullptr;
   const CubicSplineKernel* kernel = nullptr;
   double epsilon2 = 0.0;                         // eps^2 [m^2]

@@ -1,0 +1,278 @@
+// Two-level aggregation CG (see aggregation_cg.hpp).
+
+#include "runout/sph/aggregation_cg.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <vector>
+
+namespace runout::sph {
+
+namespace {
+
+// Aggregate index of every node (Vaněk, Mandel & Brezina 1996, phases 1–2, all couplings strong).
+std::vector<int> aggregate_nodes(const RowMajorSparse& matrix, int& count) {
+  const int n = static_cast<int>(matrix.rows());
+  std::vector<int> aggregate(static_cast<std::size_t>(n), -1);
+  count = 0;
+  // Pass 1: a node whose neighbours are all free seeds an aggregate with them.
+  for (int i = 0; i < n; ++i) {
+    if (aggregate[static_cast<std::size_t>(i)] >= 0) continue;
+    bool free = true;
+    for (RowMajorSparse::InnerIterator it(matrix, i); it; ++it)
+      if (aggregate[static_cast<std::size_t>(it.col())] >= 0) { free = false; break; }
+    if (!free) continue;
+    for (RowMajorSparse::InnerIterator it(matrix, i); it; ++it)
+      aggregate[static_cast<std::size_t>(it.col())] = count;
+    aggregate[static_cast<std::size_t>(i)] = count++;
+  }
+  // Pass 2: leftovers join the aggregate of their strongest aggregated neighbour (pass-1 labels).
+  std::vector<int> joined(aggregate);
+  for (int i = 0; i < n; ++i) {
+    if (aggregate[static_cast<std::size_t>(i)] >= 0) continue;
+    double strongest = -1.0;
+    for (RowMajorSparse::InnerIterator it(matrix, i); it; ++it) {
+      const int j = static_cast<int>(it.col());
+      if (j == i || aggregate[static_cast<std::size_t>(j)] < 0) continue;
+      if (std::abs(it.value()) > strongest) {
+        strongest = std::abs(it.value());
+        joined[static_cast<std::size_t>(i)] = aggregate[static_cast<std::size_t>(j)];
+      }
+    }
+    if (joined[static_cast<std::size_t>(i)] < 0) joined[static_cast<std::size_t>(i)] = count++;  // isolated
+  }
+  return joined;
+}
+
+// product = A X for all columns at once: each row of A is read once (Eigen's sparse * dense
+// product loops over the columns outside the rows). Rows in parallel; each row sums in a fixed
+// order, so the result does not depend on the number of threads.
+void multiply(const RowMajorSparse& matrix, const Eigen::MatrixXd& x, Eigen::MatrixXd& product) {
+  const long n = matrix.rows();
+  const long columns = x.cols();
+  const int* outer = matrix.outerIndexPtr();
+  const int* inner = matrix.innerIndexPtr();
+  const double* value = matrix.valuePtr();
+  const double* x0 = x.data();
+  double* y0 = product.data();
+  if (columns == 2) {
+    const double* x1 = x0 + n;
+    double* y1 = y0 + n;
+#pragma omp parallel for schedule(static) if (n > 2000)
+    for (long i = 0; i < n; ++i) {
+      double s0 = 0.0, s1 = 0.0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k) {
+        s0 += value[k] * x0[inner[k]];
+        s1 += value[k] * x1[inner[k]];
+      }
+      y0[i] = s0;
+      y1[i] = s1;
+    }
+    return;
+  }
+  for (long c = 0; c < columns; ++c) {
+    const double* xc = x0 + c * n;
+    double* yc = y0 + c * n;
+#pragma omp parallel for schedule(static) if (n > 2000)
+    for (long i = 0; i < n; ++i) {
+      double s = 0.0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * xc[inner[k]];
+      yc[i] = s;
+    }
+  }
+}
+
+// CoarseFactor: SimplicialLDLT for the SPD systems, SparseLU for the general ones (A_c = P^T A P
+// is then as non-symmetric as A).
+template <class CoarseFactor>
+class TwoLevel {
+ public:
+  TwoLevel(const RowMajorSparse& matrix, bool coarse) : inverse_diagonal_(matrix.diagonal().cwiseInverse()) {
+    if (!coarse) return;
+    aggregate_ = aggregate_nodes(matrix, coarse_size_);
+    // A_c = P^T A P: (A_c)_IJ = sum over i in I, j in J of a_ij, summed row by row of A_c
+    // (members of I listed by a counting sort) into a dense accumulator.
+    const std::size_t n = aggregate_.size(), nc = static_cast<std::size_t>(coarse_size_);
+    std::vector<std::size_t> first(nc + 1, 0), member(n);
+    for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(aggregate_[i]) + 1];
+    for (std::size_t c = 0; c < nc; ++c) first[c + 1] += first[c];
+    {
+      std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+      for (std::size_t i = 0; i < n; ++i) member[fill[static_cast<std::size_t>(aggregate_[i])]++] = i;
+    }
+    std::vector<Eigen::Triplet<double>> entries;
+    std::vector<double> accumulator(nc, 0.0);
+    std::vector<int> touched;
+    std::vector<char> seen(nc, 0);
+    for (std::size_t c = 0; c < nc; ++c) {
+      for (std::size_t k = first[c]; k < first[c + 1]; ++k)
+        for (RowMajorSparse::InnerIterator it(matrix, static_cast<long>(member[k])); it; ++it) {
+          const int col = aggregate_[static_cast<std::size_t>(it.col())];
+          if (!seen[static_cast<std::size_t>(col)]) { seen[static_cast<std::size_t>(col)] = 1; touched.push_back(col); }
+          accumulator[static_cast<std::size_t>(col)] += it.value();
+        }
+      for (int col : touched) {
+        entries.emplace_back(static_cast<int>(c), col, accumulator[static_cast<std::size_t>(col)]);
+        accumulator[static_cast<std::size_t>(col)] = 0.0;
+        seen[static_cast<std::size_t>(col)] = 0;
+      }
+      touched.clear();
+    }
+    Eigen::SparseMatrix<double> coarse_matrix(coarse_size_, coarse_size_);
+    coarse_matrix.setFromTriplets(entries.begin(), entries.end());
+    factor_.compute(coarse_matrix);
+    usable_ = factor_.info() == Eigen::Success;
+  }
+
+  long coarse_size() const { return usable_ ? coarse_size_ : 0; }
+
+  // z = M^-1 r for every column.
+  void apply(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
+    z = inverse_diagonal_.asDiagonal() * r;
+    if (!usable_) return;
+    Eigen::MatrixXd restricted = Eigen::MatrixXd::Zero(coarse_size_, r.cols());
+    for (long i = 0; i < r.rows(); ++i) restricted.row(aggregate_[static_cast<std::size_t>(i)]) += r.row(i);
+    const Eigen::MatrixXd correction = factor_.solve(restricted);
+    for (long i = 0; i < r.rows(); ++i) z.row(i) += correction.row(aggregate_[static_cast<std::size_t>(i)]);
+  }
+
+ private:
+  Eigen::VectorXd inverse_diagonal_;
+  std::vector<int> aggregate_;
+  int coarse_size_ = 0;
+  CoarseFactor factor_;
+  bool usable_ = false;
+};
+
+using SymmetricTwoLevel = TwoLevel<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>;
+using GeneralTwoLevel = TwoLevel<Eigen::SparseLU<Eigen::SparseMatrix<double>>>;
+
+}  // namespace
+
+CgReport solve_spd(const RowMajorSparse& matrix, const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution,
+                   double rtol, long max_iterations, CgPreconditioner preconditioner) {
+  CgReport report;
+  const long columns = rhs.cols();
+  const SymmetricTwoLevel m(matrix, preconditioner == CgPreconditioner::two_level_aggregation);
+  report.coarse_size = m.coarse_size();
+
+  Eigen::MatrixXd residual(rhs.rows(), columns);
+  multiply(matrix, solution, residual);
+  residual = rhs - residual;
+  std::vector<double> threshold(static_cast<std::size_t>(columns)), rz(static_cast<std::size_t>(columns));
+  std::vector<char> active(static_cast<std::size_t>(columns), 1);
+  long remaining = 0;
+  for (long c = 0; c < columns; ++c) {
+    const double rhs_norm2 = rhs.col(c).squaredNorm();
+    const double residual_norm2 = residual.col(c).squaredNorm();
+    threshold[static_cast<std::size_t>(c)] = rtol * rtol * rhs_norm2;
+    if (rhs_norm2 == 0.0) {  // as Eigen: the solution of A x = 0 is 0
+      solution.col(c).setZero();
+      active[static_cast<std::size_t>(c)] = 0;
+    } else if (residual_norm2 <= threshold[static_cast<std::size_t>(c)]) {
+      active[static_cast<std::size_t>(c)] = 0;
+      report.error = std::max(report.error, std::sqrt(residual_norm2 / rhs_norm2));
+    } else {
+      ++remaining;
+    }
+  }
+  Eigen::MatrixXd z(rhs.rows(), columns), direction(rhs.rows(), columns), product(rhs.rows(), columns);
+  m.apply(residual, z);
+  direction = z;
+  for (long c = 0; c < columns; ++c) rz[static_cast<std::size_t>(c)] = residual.col(c).dot(z.col(c));
+
+  for (long iteration = 0; remaining > 0 && iteration < max_iterations; ++iteration) {
+    multiply(matrix, direction, product);
+    for (long c = 0; c < columns; ++c) {
+      if (!active[static_cast<std::size_t>(c)]) continue;
+      const double alpha = rz[static_cast<std::size_t>(c)] / direction.col(c).dot(product.col(c));
+      solution.col(c) += alpha * direction.col(c);
+      residual.col(c) -= alpha * product.col(c);
+      ++report.iterations;
+      const double residual_norm2 = residual.col(c).squaredNorm();
+      if (residual_norm2 <= threshold[static_cast<std::size_t>(c)]) {
+        active[static_cast<std::size_t>(c)] = 0;
+        --remaining;
+        report.error = std::max(report.error, std::sqrt(residual_norm2 / rhs.col(c).squaredNorm()));
+      }
+    }
+    if (remaining == 0) break;
+    m.apply(residual, z);
+    for (long c = 0; c < columns; ++c) {
+      if (!active[static_cast<std::size_t>(c)]) continue;
+      const double rz_new = residual.col(c).dot(z.col(c));
+      const double beta = rz_new / rz[static_cast<std::size_t>(c)];
+      rz[static_cast<std::size_t>(c)] = rz_new;
+      direction.col(c) = z.col(c) + beta * direction.col(c);
+    }
+  }
+  if (remaining > 0) {
+    report.success = false;
+    for (long c = 0; c < columns; ++c)
+      if (active[static_cast<std::size_t>(c)])
+        report.error = std::max(report.error, std::sqrt(residual.col(c).squaredNorm() / rhs.col(c).squaredNorm()));
+  }
+  return report;
+}
+
+CgReport solve_general(const RowMajorSparse& matrix, const Eigen::VectorXd& rhs,
+                       Eigen::VectorXd& solution, double rtol, long max_iterations) {
+  // Right-preconditioned BiCGSTAB (van der Vorst 1992, SIAM J. Sci. Stat. Comput. 13; Saad 2003
+  // Algorithm 7.7 with M^-1 applied to the search directions), one iteration = two products.
+  CgReport report;
+  const long n = rhs.rows();
+  const GeneralTwoLevel m(matrix, true);
+  report.coarse_size = m.coarse_size();
+  const double rhs_norm2 = rhs.squaredNorm();
+  if (rhs_norm2 == 0.0) {
+    solution.setZero();
+    return report;
+  }
+  const double threshold = rtol * rtol * rhs_norm2;
+  Eigen::MatrixXd x = solution, r(n, 1), product(n, 1);
+  multiply(matrix, x, product);
+  r = rhs - product;
+  Eigen::MatrixXd shadow = r, p = Eigen::MatrixXd::Zero(n, 1), v = Eigen::MatrixXd::Zero(n, 1);
+  Eigen::MatrixXd y(n, 1), s(n, 1), z(n, 1), t(n, 1);
+  double rho = 1.0, alpha = 1.0, omega = 1.0;
+  double residual_norm2 = r.squaredNorm();
+  for (long iteration = 0; residual_norm2 > threshold && iteration < max_iterations; ++iteration) {
+    ++report.iterations;
+    double rho_new = shadow.col(0).dot(r.col(0));
+    if (std::abs(rho_new) < 1e-30 * rhs_norm2) {  // breakdown: restart with the current residual
+      shadow = r;
+      p.setZero();
+      v.setZero();
+      rho = alpha = omega = 1.0;
+      rho_new = r.squaredNorm();
+    }
+    const double beta = (rho_new / rho) * (alpha / omega);
+    rho = rho_new;
+    p = r + beta * (p - omega * v);
+    m.apply(p, y);
+    multiply(matrix, y, v);
+    alpha = rho / shadow.col(0).dot(v.col(0));
+    s = r - alpha * v;
+    if (s.squaredNorm() <= threshold) {
+      x += alpha * y;
+      r = s;
+      residual_norm2 = r.squaredNorm();
+      break;
+    }
+    m.apply(s, z);
+    multiply(matrix, z, t);
+    const double tt = t.squaredNorm();
+    omega = tt > 0.0 ? t.col(0).dot(s.col(0)) / tt : 0.0;
+    x += alpha * y + omega * z;
+    r = s - omega * t;
+    residual_norm2 = r.squaredNorm();
+    if (!std::isfinite(residual_norm2) || omega == 0.0) break;
+  }
+  solution = x.col(0);
+  report.error = std::sqrt(residual_norm2 / rhs_norm2);
+  report.success = std::isfinite(residual_norm2) && residual_norm2 <= threshold;
+  return report;
+}
+
+}  // namespace runout::sph
