@@ -150,7 +150,8 @@ void benchmark_axisymmetric_cost(const fs::path& cases, int threads) {
   for (int k = 0; k < 2; ++k) {
     double load[3] = {0.0, 0.0, 0.0};
     getloadavg(load, 3);
-    std::vector<std::string> overrides = {"run.end_time_s=0.05", "run.write_fields=false"};
+    std::vector<std::string> overrides = {"run.end_time_s=0.05", "run.write_fields=false",
+                                          "run.output_times_s=[]"};
     if (k == 0) overrides.push_back("sph.spacing_m=0.001");
     const auto start = std::chrono::steady_clock::now();
     const auto record = timed_run(Model::sph, RheologyKind::coulomb, paths[k], overrides);
