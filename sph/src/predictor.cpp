@@ -49,17 +49,36 @@ LinearSolveReport implicit_viscous_step(const std::vector<Vec2>& points,
                                         const CubicSplineKernel& kernel, double epsilon2,
                                         double dt, double rtol, long max_iterations,
                                         std::vector<Vec2>& velocity) {
+  GhostLayout layout;
+  layout.fluid_count = fluid_count;
+  const std::vector<double> planar_mass(real_count, mass);
+  return ghosted_viscous_step(points, neighbours, layout, real_count, planar_mass, density,
+                              viscosity, kernel, epsilon2, dt, rtol, max_iterations, velocity);
+}
+
+LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
+                                       const NeighbourList& neighbours, const GhostLayout& layout,
+                                       std::size_t real_count,
+                                       const std::vector<double>& planar_mass,
+                                       const std::vector<double>& density,
+                                       const std::vector<double>& viscosity,
+                                       const CubicSplineKernel& kernel, double epsilon2,
+                                       double dt, double rtol, long max_iterations,
+                                       std::vector<Vec2>& velocity) {
   using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
   LinearSolveReport report;
-  const std::size_t n = fluid_count;
+  const std::size_t n = layout.fluid_count;
   if (n == 0) return report;
-  // Rows assembled per particle (gather), then concatenated in row order.
-  std::vector<std::vector<Eigen::Triplet<double>>> rows(n);
+  const std::size_t ghost_end = n + layout.ghost_count;
+  // Rows of both components, gathered per particle: component 0 is v_x = v_r (ghost coupling
+  // with the sign of the copy, hoop term on the diagonal), component 1 is v_y = v_z.
+  const double ghost_sign_x = layout.reflected ? -1.0 : 1.0;
+  std::vector<std::vector<Eigen::Triplet<double>>> rows_r(n), rows_z(n);
   const long nl = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < nl; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
-    auto& row = rows[a];
+    const double r_a = points[a].x;
     double diagonal = 1.0;
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
@@ -68,39 +87,73 @@ LinearSolveReport implicit_viscous_step(const std::vector<Vec2>& points,
       const double r = norm(x_ab);
       if (r <= 0.0) continue;
       const double f = r * kernel.derivative(r);  // F_ab < 0
-      const double eta_b = b < fluid_count ? viscosity[b] : viscosity[a];
-      const double c = mass * (viscosity[a] + eta_b) / (density[a] * density[b]) * f /
-                       (r * r + epsilon2);  // <= 0
+      const bool is_fluid = b < n;
+      const bool is_ghost = b >= n && b < ghost_end;
+      const double eta_b = is_fluid ? viscosity[b]
+                           : is_ghost ? viscosity[(*layout.ghost_parent)[b - n]]
+                                      : viscosity[a];  // dummies: eta_b = eta_a (planar step)
+      const double weight =
+          layout.axisymmetric ? (r_a + points[b].x) / (2.0 * r_a) : 1.0;  // w_ab, signed r_b
+      const double c = planar_mass[b] * weight * (viscosity[a] + eta_b) /
+                       (density[a] * density[b]) * f / (r * r + epsilon2);
       diagonal -= dt * c;
-      if (b < fluid_count && c != 0.0)
-        row.emplace_back(static_cast<int>(a), static_cast<int>(b), dt * c);
+      if (c == 0.0 || !(is_fluid || is_ghost)) continue;  // dummies: v_b = 0
+      const std::size_t column = is_fluid ? b : (*layout.ghost_parent)[b - n];
+      const double sign_r = is_fluid ? 1.0 : ghost_sign_x;
+      rows_r[a].emplace_back(static_cast<int>(a), static_cast<int>(column), sign_r * dt * c);
+      rows_z[a].emplace_back(static_cast<int>(a), static_cast<int>(column), dt * c);
     }
-    row.emplace_back(static_cast<int>(a), static_cast<int>(a), diagonal);
+    // Hoop term of the r component: + dt eta_a v_r / (rho_a r_a^2) on the left-hand side.
+    const double hoop = layout.axisymmetric ? dt * viscosity[a] / (density[a] * r_a * r_a) : 0.0;
+    rows_r[a].emplace_back(static_cast<int>(a), static_cast<int>(a), diagonal + hoop);
+    rows_z[a].emplace_back(static_cast<int>(a), static_cast<int>(a), diagonal);
   }
-  std::vector<Eigen::Triplet<double>> triplets;
-  std::size_t total = 0;
-  for (const auto& row : rows) total += row.size();
-  triplets.reserve(total);
-  for (const auto& row : rows) triplets.insert(triplets.end(), row.begin(), row.end());
-  SpMat matrix(static_cast<long>(n), static_cast<long>(n));
-  matrix.setFromTriplets(triplets.begin(), triplets.end());
-
-  // Both components in one two-level aggregation CG (aggregation_cg.hpp): they share the matrix,
-  // its preconditioner and every sparse product. Initial guess 0, not v^dagger: the residual of
-  // v^dagger, -dt L_eta v^dagger, is large in the stiff (capped-eta) regions, and the zero guess
-  // measured fewer iterations (design/numerics.md §1.5).
-  Eigen::MatrixXd rhs(static_cast<long>(n), 2);
-  for (std::size_t a = 0; a < n; ++a) {
-    rhs(static_cast<long>(a), 0) = velocity[a].x;
-    rhs(static_cast<long>(a), 1) = velocity[a].y;
+  auto assemble = [n](const std::vector<std::vector<Eigen::Triplet<double>>>& rows) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    std::size_t total = 0;
+    for (const auto& row : rows) total += row.size();
+    triplets.reserve(total);
+    for (const auto& row : rows) triplets.insert(triplets.end(), row.begin(), row.end());
+    SpMat matrix(static_cast<long>(n), static_cast<long>(n));
+    matrix.setFromTriplets(triplets.begin(), triplets.end());  // duplicates (own ghost) summed
+    return matrix;
+  };
+  // Initial guess 0, not v^dagger: the residual of v^dagger, -dt L_eta v^dagger, is large in the
+  // stiff (capped-eta) regions, and the zero guess measured fewer iterations (numerics.md §1.5).
+  if (!layout.reflected && !layout.axisymmetric) {
+    // One SPD matrix for both components: one two-level CG with two right-hand sides sharing
+    // the preconditioner and every sparse product (aggregation_cg.hpp).
+    const SpMat matrix = assemble(rows_z);
+    Eigen::MatrixXd rhs(static_cast<long>(n), 2);
+    for (std::size_t a = 0; a < n; ++a) {
+      rhs(static_cast<long>(a), 0) = velocity[a].x;
+      rhs(static_cast<long>(a), 1) = velocity[a].y;
+    }
+    Eigen::MatrixXd solution = Eigen::MatrixXd::Zero(static_cast<long>(n), 2);
+    const CgReport cg = solve_spd(matrix, rhs, solution, rtol, max_iterations);
+    report.iterations = cg.iterations;
+    report.error = cg.error;
+    report.success = cg.success;
+    for (std::size_t a = 0; a < n; ++a)
+      velocity[a] = {solution(static_cast<long>(a), 0), solution(static_cast<long>(a), 1)};
+    return report;
   }
-  Eigen::MatrixXd solution = Eigen::MatrixXd::Zero(static_cast<long>(n), 2);
-  const CgReport cg = solve_spd(matrix, rhs, solution, rtol, max_iterations);
-  report.iterations = cg.iterations;
-  report.error = cg.error;
-  report.success = cg.success;
-  for (std::size_t a = 0; a < n; ++a)
-    velocity[a] = {solution(static_cast<long>(a), 0), solution(static_cast<long>(a), 1)};
+  for (int component = 0; component < 2; ++component) {
+    const SpMat matrix = assemble(component == 0 ? rows_r : rows_z);
+    Eigen::VectorXd rhs(static_cast<long>(n));
+    for (std::size_t a = 0; a < n; ++a)
+      rhs[static_cast<long>(a)] = component == 0 ? velocity[a].x : velocity[a].y;
+    // Two-level preconditioned BiCGSTAB (aggregation_cg.hpp).
+    Eigen::VectorXd solution = Eigen::VectorXd::Zero(static_cast<long>(n));
+    const CgReport solve = solve_general(matrix, rhs, solution, rtol, max_iterations);
+    report.iterations += solve.iterations;
+    report.error = std::max(report.error, solve.error);
+    if (!solve.success) report.success = false;
+    for (std::size_t a = 0; a < n; ++a) {
+      if (component == 0) velocity[a].x = solution[static_cast<long>(a)];
+      else velocity[a].y = solution[static_cast<long>(a)];
+    }
+  }
   return report;
 }
 

@@ -52,12 +52,8 @@ TEST(AxisymmetricCollapse, CoarseGroupBLadderConvergesAndDissipates) {
     const double potential_error = std::abs(series.front().potential_energy / exact_potential - 1.0);
     EXPECT_LE(potential_error, bound) << "dx = " << dx;
     EXPECT_EQ(record.summary.mass_error, 0.0);  // constant ring masses: exact
-    double lowest = series.front().mechanical_energy, rise = 0.0;
-    for (const auto& row : series) {
-      lowest = std::min(lowest, row.mechanical_energy);
-      rise = std::max(rise, row.mechanical_energy - lowest);
-    }
-    EXPECT_LE(rise, 1e-3 * series.front().mechanical_energy) << "dx = " << dx;
+    EXPECT_LE(sph::scenes::largest_energy_rise(series), 1e-3 * series.front().mechanical_energy)
+        << "dx = " << dx;
     front.push_back(series.back().front_position);
     std::printf("axisymmetric collapse dx %.4g m: %ld particles, %ld steps, E_g(0) %.5f J (exact "
                 "%.5f, error %.3g, bound %.3g), E_m(T) %.5f J, front %.4f m, wall %.2f s\n",

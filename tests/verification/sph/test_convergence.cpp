@@ -53,12 +53,8 @@ TEST(Convergence, CoarseGroupALadderCoulomb) {
     EXPECT_LE(potential_error, bound) << "dx = " << dx;
     EXPECT_EQ(record.summary.mass_error, 0.0);  // constant particle masses: exact
     // Dissipative run (numerics.md §6): E_m non-increasing within 1e-3 E_m(0).
-    double lowest = series.front().mechanical_energy, rise = 0.0;
-    for (const auto& row : series) {
-      lowest = std::min(lowest, row.mechanical_energy);
-      rise = std::max(rise, row.mechanical_energy - lowest);
-    }
-    EXPECT_LE(rise, 1e-3 * series.front().mechanical_energy) << "dx = " << dx;
+    EXPECT_LE(sph::scenes::largest_energy_rise(series), 1e-3 * series.front().mechanical_energy)
+        << "dx = " << dx;
     final_energy.push_back(series.back().mechanical_energy / series.front().mechanical_energy);
     front.push_back(series.back().front_position);
     runout.push_back(record.summary.runout);

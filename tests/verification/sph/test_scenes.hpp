@@ -1,7 +1,11 @@
 #pragma once
 // Small scenes shared by the ISPH verification tests.
 
+#include <algorithm>
+#include <vector>
+
 #include "runout/common/rheology/material.hpp"
+#include "runout/common/run_record.hpp"
 #include "runout/sph/scene.hpp"
 
 namespace runout::sph::scenes {
@@ -54,6 +58,17 @@ inline Scene cylinder_scene(double radius, double depth, double dx, double densi
   scene.wall.clear();
   add_walls(scene, layers, 1.5 * depth);  // no dummies on the axis
   return scene;
+}
+
+// Largest rise of E_m above its lowest earlier value over a time series [J/m or J]: 0 for a
+// dissipative run (numerics.md §6: E_m non-increasing).
+inline double largest_energy_rise(const std::vector<common::TimeSeriesRow>& series) {
+  double lowest = series.front().mechanical_energy, rise = 0.0;
+  for (const auto& row : series) {
+    lowest = std::min(lowest, row.mechanical_energy);
+    rise = std::max(rise, row.mechanical_energy - lowest);
+  }
+  return rise;
 }
 
 }  // namespace runout::sph::scenes
