@@ -82,6 +82,10 @@ IsphSolver::IsphSolver(Scene scene, const common::rheology::Material& material,
       source_(resolved_source(options.ppe_source, kind)) {
   position_ = scene_.fluid;
   const std::size_t n = position_.size();
+  if (scene_.periodic_length > 0.0 && options_.shifting)
+    throw common::SimulationError(
+        "sph: shifting is not implemented with periodic images (its neighbour sums would miss "
+        "the images)");
   if (scene_.axisymmetric) {
     check_axisymmetric_options(options_);
     // Ring masses per radian m = rho dx^2 r of the lattice (axisymmetric.hpp), signed for the
@@ -358,6 +362,7 @@ StepStatistics IsphSolver::step(double dt) {
   ppe.reference_density = reference_density_;
   ppe.gravity = scene_.gravity;
   ppe.hydrostatic_mirrors = options_.wall_neumann == WallNeumannKind::hydrostatic;
+  ppe.own_mirror_offset = options_.ppe_own_mirror_offset;
   ppe.compression_only = source_ == PpeSourceKind::compression_only;
   if (source_ == PpeSourceKind::mixed) {
     ppe.previous_density = &density_;

@@ -77,6 +77,7 @@ SphOptions read_options(common::CaseDocument& document) {
   o.surface_pressure_layers =
       s.number("surface_pressure_layers", o.surface_pressure_layers, Range::closed(0.0, 2.0), "-");
   o.shifting = s.boolean("shifting", o.shifting);
+  o.ppe_own_mirror_offset = s.boolean("ppe_own_mirror_offset", o.ppe_own_mirror_offset);
   o.wall_layers = static_cast<int>(s.integer("wall_layers", o.wall_layers, 1, 20));
   if (o.wall_layers < 2.0 * o.h_over_dx)
     s.fail("wall_layers", "at least 2 h/dx = " + std::to_string(2.0 * o.h_over_dx) +

@@ -94,7 +94,10 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
       const std::size_t j = list.indices[k];
       if (j >= n && j < in.real_count) continue;  // wall dummies are not in the PPE
       const std::size_t b = j < n ? j : (*in.mirror_parent)[j - in.real_count];
-      if (b == a) continue;  // own mirror: c (p_a - p_a) = 0
+      // Own mirror: its coupling c (p_a - p_a) cancels, but not its hydrostatic offset below
+      // (kept only with PpeInput::own_mirror_offset, see the header).
+      const bool own_mirror = b == a;
+      if (own_mirror && !in.own_mirror_offset) continue;
       const Vec2 x_ab = points[a] - points[j];
       const double r = norm(x_ab);
       if (r <= 0.0) continue;
@@ -105,9 +108,11 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
           in.planar_mass ? (*in.planar_mass)[b] * (points[a].x + points[j].x) / (2.0 * points[a].x)
                          : in.mass;
       const double c = 8.0 * mass_b * f / (sum_rho * sum_rho * (r * r + in.epsilon2));
-      diagonal -= c;
-      if (unknown[b] >= 0) row.emplace_back(static_cast<int>(row_index), static_cast<int>(unknown[b]), c);
-      else if (c != 0.0) anchored[a] = 1;  // coupled to a p = 0 particle
+      if (!own_mirror) {
+        diagonal -= c;
+        if (unknown[b] >= 0) row.emplace_back(static_cast<int>(row_index), static_cast<int>(unknown[b]), c);
+        else if (c != 0.0) anchored[a] = 1;  // coupled to a p = 0 particle
+      }
       // Mirror pressure p_b + rho_0 g.(x_j - x_b): the known part goes to the right-hand side.
       if (j >= in.real_count && in.hydrostatic_mirrors) {
         const double shift = in.mirror_shift ? (*in.mirror_shift)[j - in.real_count] : 0.0;

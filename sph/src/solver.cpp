@@ -259,8 +259,14 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
       summary.wall_time > 0.0 ? static_cast<double>(summary.resolution) *
                                     static_cast<double>(summary.steps) / summary.wall_time
                               : 0.0;
-  c["initial_volume_particles_m2"] =
-      static_cast<double>(summary.resolution) * scene.spacing * scene.spacing;
+  // Axisymmetric: the body's volume 2 pi sum_a dx^2 r_a = 2 pi sum_a m_a / rho (ring masses per
+  // radian), comparable with the case's pi r_i^2 h_i [m^3]; planar: N dx^2 [m^2].
+  double particle_volume = static_cast<double>(summary.resolution) * scene.spacing * scene.spacing;
+  if (solver.axisymmetric()) {
+    particle_volume = 0.0;
+    for (double m : solver.ring_masses()) particle_volume += 2.0 * M_PI * m / scene.bulk_density;
+  }
+  c["initial_volume_particles_m2"] = particle_volume;
   c["initial_volume_case_m2"] = spec.initial_volume();
   // Station velocity profiles and static/flowing interface (station_profiles.hpp).
   if (profiles.enabled()) {

@@ -20,6 +20,9 @@
 // pressure gradient their part is played by the PPE mirrors across the plane r = 0
 // (pressure_projection.hpp, WallPlanes::has_left at 0), and in the viscous solve they are
 // coupled into their parent's column with the sign of the reflection (ghosted_viscous_step).
+// A particle closer to the axis than dx/4 is put back at dx/4 with v_r >= 0 (the wall-clearance
+// safeguard of isph_solver.cpp, the axis being the plane x = 0).
+// deviation from numerics.md §2.1, which reflects particles crossing r = 0 (r -> -r, v_r -> -v_r).
 //
 // Shear rate: D_rr, D_rz, D_zz from eq. (22) on the half-plane, plus D_theta_theta = v_r / r;
 // |gamma_dot| = sqrt(2 (D_rr^2 + D_zz^2 + 2 D_rz^2 + D_theta_theta^2)) (numerics.md §2.1).

@@ -76,6 +76,16 @@ struct PpeInput {
   // Mirrors carry p_b + rho_0 g.(x_mirror - x_b) (hydrostatic extension, dp/dn = rho_0 g.n) instead
   // of p_b (dp/dn = 0).
   bool hydrostatic_mirrors = false;
+  // The hydrostatic offset of a particle's OWN mirror (across the bed, at distance 2y < 2h) enters
+  // the right-hand side. This is what the hydrostatic Neumann condition requires, and the PPE then
+  // converges at second order with hydrostatic mirrors (tests/unit/sph/
+  // test_axisymmetric_operators.cpp); false drops that term, an O(1) error in the bed flux of
+  // about 0.4 rho_0 |g| at h = 1.3 dx. Default false (SphOptions::ppe_own_mirror_offset) because
+  // with the symmetric pressure gradient and Adami dummies the corrected PPE lets the first row
+  // lift off the bed: measured on the Group A a = 0.6 collapse at dx = 2 mm, E_m rises by up to
+  // 2.2e-3 E_m(0) (criterion 1e-3) and the base slides (lowest particle at the Fig. 5 station
+  // faster than the surface); the gradient and wall treatment must be made consistent first.
+  bool own_mirror_offset = false;
   // Source min(0, target - rho*): only compression drives the pressure.
   bool compression_only = false;
   // Divergence-free source (Cummins & Rudman 1999; Lind et al. 2012, JCP 231): given, the PPE
