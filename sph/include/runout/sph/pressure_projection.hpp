@@ -80,11 +80,14 @@ struct PpeInput {
   // the right-hand side. This is what the hydrostatic Neumann condition requires, and the PPE then
   // converges at second order with hydrostatic mirrors (tests/unit/sph/
   // test_axisymmetric_operators.cpp); false drops that term, an O(1) error in the bed flux of
-  // about 0.4 rho_0 |g| at h = 1.3 dx. Default false (SphOptions::ppe_own_mirror_offset) because
-  // with the symmetric pressure gradient and Adami dummies the corrected PPE lets the first row
-  // lift off the bed: measured on the Group A a = 0.6 collapse at dx = 2 mm, E_m rises by up to
-  // 2.2e-3 E_m(0) (criterion 1e-3) and the base slides (lowest particle at the Fig. 5 station
-  // faster than the surface); the gradient and wall treatment must be made consistent first.
+  // about 0.4 rho_0 |g| at h = 1.3 dx. Default false, for now, because the granular results move
+  // with it and the coarse collapse checks fail: Group A a = 0.6 at dx = 2 mm (case file),
+  // delta_d/d_i 0.61 -> 0.53 (Coulomb) and 0.54 -> 0.64 (mu(I)), at dx = 1 mm 0.549 -> 0.478
+  // (Coulomb); the largest rise of E_m over E_m(0) 2.2e-3 -> 0.9e-3 (Coulomb), 0.5e-3 -> 1.1e-3
+  // (mu(I)); at dx = 2.5 mm (tests/verification/sph/test_collapse.cpp, test_velocity_profile.cpp)
+  // 1.4e-3 and 5.5e-3 against the 1e-3 criterion, and the lowest particle at the Fig. 5 station
+  // moves as fast as the surface (the no-slip check fails). The symmetric pressure gradient
+  // with Adami dummies has to be made consistent with the corrected Neumann term first.
   bool own_mirror_offset = false;
   // Source min(0, target - rho*): only compression drives the pressure.
   bool compression_only = false;
