@@ -36,20 +36,8 @@ namespace rh = runout::common::rheology;
 TEST(DamBreak, WaterFrontSpeedBetweenMartinMoyceAndRitter) {
   const double width = 0.05, height = 0.1, dx = 2.5e-3, g = 9.81;  // a, H [m]
   const double bed_length = 1.0;                                    // [m]
-  Scene scene;
-  scene.spacing = dx;
-  scene.bulk_density = 1000.0;
-  scene.gravity = {0.0, -g};
-  scene.height_scale = height;
-  add_lattice_block(scene.fluid, 0.0, width, 0.0, height, dx);
-  scene.planes.has_bed = true;
-  scene.planes.has_left = true;
-  scene.planes.left_x = 0.0;
-  scene.planes.bed_x_max = bed_length;
-  add_walls(scene, 3, 1.5 * height);
-  scene.x_min = -0.1;
-  scene.x_max = bed_length + 0.1;
-  scene.y_min = -3.0 * dx;
+  // Open channel: the end wall is far beyond the front at t sqrt(g/H) = 2.5; y_max 2 m.
+  Scene scene = scenes::water_column_scene(width, height, dx, bed_length, false, 1.5 * height, 0.1);
   scene.y_max = 2.0;
 
   SphOptions options;
@@ -109,23 +97,8 @@ TEST(DamBreak, WaterFrontSpeedBetweenMartinMoyceAndRitter) {
 //    Z = 4 at T = 3.17 by linear interpolation, t = 3.17/sqrt(2g/a) = 0.716 s).
 TEST(DamBreak, ClosedTankToOneSecondFrontArrivesBetweenRitterAndMartinMoyce) {
   const double width = 1.0, height = 2.0, tank = 4.0, dx = 1.0 / 30.0, g = 9.81;  // a, H, L [m]
-  Scene scene;
-  scene.spacing = dx;
-  scene.bulk_density = 1000.0;
-  scene.gravity = {0.0, -g};
-  scene.height_scale = height;
-  add_lattice_block(scene.fluid, 0.0, width, 0.0, height, dx);
-  scene.planes.has_bed = true;
-  scene.planes.has_left = true;
-  scene.planes.left_x = 0.0;
-  scene.planes.has_right = true;
-  scene.planes.right_x = tank;
-  scene.planes.bed_x_max = tank;
-  add_walls(scene, 3, 2.0 * height);
-  scene.x_min = -0.2;
-  scene.x_max = tank + 0.2;
-  scene.y_min = -3.0 * dx;
-  scene.y_max = 10.0 * height;
+  // Closed tank: end wall at 4 m, walls 2 H high (the run-up).
+  const Scene scene = scenes::water_column_scene(width, height, dx, tank, true, 2.0 * height, 0.2);
 
   SphOptions options;
   options.spacing = dx;

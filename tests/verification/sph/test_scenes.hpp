@@ -50,6 +50,31 @@ inline Scene box_scene(double width, double depth, double dx, double density, in
   return scene;
 }
 
+// Water column [0, width] x [0, height] against a back wall at x = 0, on a bed to x = length,
+// closed by an end wall there if `closed`; walls `wall_top` high; the domain box leaves `margin`
+// [m] beyond the walls and 10 H above the bed.
+inline Scene water_column_scene(double width, double height, double dx, double length, bool closed,
+                                double wall_top, double margin) {
+  Scene scene;
+  scene.spacing = dx;
+  scene.bulk_density = 1000.0;
+  scene.gravity = {0.0, -9.81};
+  scene.height_scale = height;
+  add_lattice_block(scene.fluid, 0.0, width, 0.0, height, dx);
+  scene.planes.has_bed = true;
+  scene.planes.has_left = true;
+  scene.planes.left_x = 0.0;
+  scene.planes.has_right = closed;
+  scene.planes.right_x = length;
+  scene.planes.bed_x_max = length;
+  add_walls(scene, 3, wall_top);
+  scene.x_min = -margin;
+  scene.x_max = length + margin;
+  scene.y_min = -3.0 * dx;
+  scene.y_max = 10.0 * height;
+  return scene;
+}
+
 // Axisymmetric cylinder 0 <= r <= radius (axis at r = 0, outer wall at r = radius) with a bed,
 // filled to `depth` with a lattice of spacing dx (axisymmetric.hpp).
 inline Scene cylinder_scene(double radius, double depth, double dx, double density, int layers = 3) {
