@@ -467,6 +467,8 @@ StepStatistics IsphSolver::step(double dt) {
   if (options_.predictor == PredictorKind::semi_implicit && max_viscosity_ > 0.0) {
     start = Clock::now();
     LinearSolveReport viscous;
+    // Initial guess v^n, the previous step's solution (predictor.hpp).
+    const std::vector<Vec2>* guess = &velocity_;
     if (ng > 0) {
       GhostLayout layout;
       layout.fluid_count = nf;
@@ -478,12 +480,12 @@ StepStatistics IsphSolver::step(double dt) {
       viscous = ghosted_viscous_step(points, list, layout, nr, planar_mass, density_all, viscosity_,
                                      kernel_, options_.regularising_length2 * h * h, dt,
                                      options_.viscous_rtol, options_.ppe_max_iterations,
-                                     velocity_new);
+                                     velocity_new, guess);
     } else {
       viscous = implicit_viscous_step(points, list, nf, nr, mass_, density_all, viscosity_, kernel_,
                                       options_.regularising_length2 * h * h, dt,
                                       options_.viscous_rtol, options_.ppe_max_iterations,
-                                      velocity_new);
+                                      velocity_new, guess);
     }
     timers_.viscous += seconds_since(start);
     if (!viscous.success) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "runout/sph/aggregation_cg.hpp"
+#include "runout/sph/sparse_rows.hpp"
 
 namespace runout::sph {
 
@@ -48,12 +49,14 @@ LinearSolveReport implicit_viscous_step(const std::vector<Vec2>& points,
                                         const std::vector<double>& viscosity,
                                         const CubicSplineKernel& kernel, double epsilon2,
                                         double dt, double rtol, long max_iterations,
-                                        std::vector<Vec2>& velocity) {
+                                        std::vector<Vec2>& velocity,
+                                        const std::vector<Vec2>* initial_guess) {
   GhostLayout layout;
   layout.fluid_count = fluid_count;
   const std::vector<double> planar_mass(real_count, mass);
   return ghosted_viscous_step(points, neighbours, layout, real_count, planar_mass, density,
-                              viscosity, kernel, epsilon2, dt, rtol, max_iterations, velocity);
+                              viscosity, kernel, epsilon2, dt, rtol, max_iterations, velocity,
+                              initial_guess);
 }
 
 LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
@@ -64,7 +67,8 @@ LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
                                        const std::vector<double>& viscosity,
                                        const CubicSplineKernel& kernel, double epsilon2,
                                        double dt, double rtol, long max_iterations,
-                                       std::vector<Vec2>& velocity) {
+                                       std::vector<Vec2>& velocity,
+                                       const std::vector<Vec2>* initial_guess) {
   using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
   LinearSolveReport report;
   const std::size_t n = layout.fluid_count;
@@ -73,7 +77,11 @@ LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
   // Rows of both components, gathered per particle: component 0 is v_x = v_r (ghost coupling
   // with the sign of the copy, hoop term on the diagonal), component 1 is v_y = v_z.
   const double ghost_sign_x = layout.reflected ? -1.0 : 1.0;
-  std::vector<std::vector<Eigen::Triplet<double>>> rows_r(n), rows_z(n);
+  std::vector<std::size_t> capacity(n);
+  for (std::size_t a = 0; a < n; ++a) capacity[a] = neighbours.end(a) - neighbours.begin(a) + 1;
+  // The r (x) component has its own matrix only where ghosts reflect v_x or a hoop term enters.
+  const bool separate_r = layout.reflected || layout.axisymmetric;
+  SparseRows rows_z(capacity), rows_r(separate_r ? capacity : std::vector<std::size_t>{});
   const long nl = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < nl; ++ia) {
@@ -98,38 +106,32 @@ LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
                        (density[a] * density[b]) * f / (r * r + epsilon2);
       diagonal -= dt * c;
       if (c == 0.0 || !(is_fluid || is_ghost)) continue;  // dummies: v_b = 0
-      const std::size_t column = is_fluid ? b : (*layout.ghost_parent)[b - n];
+      const int column = static_cast<int>(is_fluid ? b : (*layout.ghost_parent)[b - n]);
       const double sign_r = is_fluid ? 1.0 : ghost_sign_x;
-      rows_r[a].emplace_back(static_cast<int>(a), static_cast<int>(column), sign_r * dt * c);
-      rows_z[a].emplace_back(static_cast<int>(a), static_cast<int>(column), dt * c);
+      if (separate_r) rows_r.add(a, column, sign_r * dt * c);
+      rows_z.add(a, column, dt * c);
     }
     // Hoop term of the r component: + dt eta_a v_r / (rho_a r_a^2) on the left-hand side.
     const double hoop = layout.axisymmetric ? dt * viscosity[a] / (density[a] * r_a * r_a) : 0.0;
-    rows_r[a].emplace_back(static_cast<int>(a), static_cast<int>(a), diagonal + hoop);
-    rows_z[a].emplace_back(static_cast<int>(a), static_cast<int>(a), diagonal);
+    if (separate_r) rows_r.add(a, static_cast<int>(a), diagonal + hoop);
+    rows_z.add(a, static_cast<int>(a), diagonal);
   }
-  auto assemble = [n](const std::vector<std::vector<Eigen::Triplet<double>>>& rows) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    std::size_t total = 0;
-    for (const auto& row : rows) total += row.size();
-    triplets.reserve(total);
-    for (const auto& row : rows) triplets.insert(triplets.end(), row.begin(), row.end());
-    SpMat matrix(static_cast<long>(n), static_cast<long>(n));
-    matrix.setFromTriplets(triplets.begin(), triplets.end());  // duplicates (own ghost) summed
-    return matrix;
-  };
-  // Initial guess 0, not v^dagger: the residual of v^dagger, -dt L_eta v^dagger, is large in the
-  // stiff (capped-eta) regions, and the zero guess measured fewer iterations (numerics.md §1.5).
-  if (!layout.reflected && !layout.axisymmetric) {
+  // Initial guess: `initial_guess` (the solver passes v^n) or 0 (predictor.hpp).
+  if (!separate_r) {
     // One SPD matrix for both components: one two-level CG with two right-hand sides sharing
     // the preconditioner and every sparse product (aggregation_cg.hpp).
-    const SpMat matrix = assemble(rows_z);
+    const SpMat matrix = rows_z.compress();  // repeated columns (own ghost) summed
     Eigen::MatrixXd rhs(static_cast<long>(n), 2);
     for (std::size_t a = 0; a < n; ++a) {
       rhs(static_cast<long>(a), 0) = velocity[a].x;
       rhs(static_cast<long>(a), 1) = velocity[a].y;
     }
     Eigen::MatrixXd solution = Eigen::MatrixXd::Zero(static_cast<long>(n), 2);
+    if (initial_guess)
+      for (std::size_t a = 0; a < n; ++a) {
+        solution(static_cast<long>(a), 0) = (*initial_guess)[a].x;
+        solution(static_cast<long>(a), 1) = (*initial_guess)[a].y;
+      }
     const CgReport cg = solve_spd(matrix, rhs, solution, rtol, max_iterations);
     report.iterations = cg.iterations;
     report.error = cg.error;
@@ -139,12 +141,15 @@ LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
     return report;
   }
   for (int component = 0; component < 2; ++component) {
-    const SpMat matrix = assemble(component == 0 ? rows_r : rows_z);
+    const SpMat matrix = component == 0 ? rows_r.compress() : rows_z.compress();
     Eigen::VectorXd rhs(static_cast<long>(n));
     for (std::size_t a = 0; a < n; ++a)
       rhs[static_cast<long>(a)] = component == 0 ? velocity[a].x : velocity[a].y;
     // Two-level preconditioned BiCGSTAB (aggregation_cg.hpp).
     Eigen::VectorXd solution = Eigen::VectorXd::Zero(static_cast<long>(n));
+    if (initial_guess)
+      for (std::size_t a = 0; a < n; ++a)
+        solution[static_cast<long>(a)] = component == 0 ? (*initial_guess)[a].x : (*initial_guess)[a].y;
     const CgReport solve = solve_general(matrix, rhs, solution, rtol, max_iterations);
     report.iterations += solve.iterations;
     report.error = std::max(report.error, solve.error);

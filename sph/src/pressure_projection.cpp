@@ -3,6 +3,7 @@
 #include "runout/sph/pressure_projection.hpp"
 
 #include "runout/sph/aggregation_cg.hpp"
+#include "runout/sph/sparse_rows.hpp"
 #include "runout/sph/stress.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -78,7 +79,10 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
   const auto start = std::chrono::steady_clock::now();
   // Rows of -A (gather per particle): diagonal -sum_b c_ab > 0, off-diagonal +c_ab < 0 into the
   // column of b (or of the parent of a mirror); free-surface columns drop out (p = 0).
-  std::vector<std::vector<Eigen::Triplet<double>>> rows(n);
+  std::vector<std::size_t> capacity(static_cast<std::size_t>(unknowns));
+  for (std::size_t a = 0; a < n; ++a)
+    if (unknown[a] >= 0) capacity[static_cast<std::size_t>(unknown[a])] = list.end(a) - list.begin(a) + 1;
+  SparseRows rows(capacity);  // one per unknown
   std::vector<char> anchored(n, 0);
   Eigen::VectorXd rhs(unknowns), guess(unknowns);
   const double dt2 = in.dt * in.dt;
@@ -88,7 +92,7 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
     const std::size_t a = static_cast<std::size_t>(ia);
     const long row_index = unknown[a];
     if (row_index < 0) continue;
-    auto& row = rows[a];
+    const std::size_t row = static_cast<std::size_t>(row_index);
     double diagonal = 0.0, mirror_source = 0.0;
     for (std::size_t k = list.begin(a); k < list.end(a); ++k) {
       const std::size_t j = list.indices[k];
@@ -110,7 +114,7 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
       const double c = 8.0 * mass_b * f / (sum_rho * sum_rho * (r * r + in.epsilon2));
       if (!own_mirror) {
         diagonal -= c;
-        if (unknown[b] >= 0) row.emplace_back(static_cast<int>(row_index), static_cast<int>(unknown[b]), c);
+        if (unknown[b] >= 0) rows.add(row, static_cast<int>(unknown[b]), c);
         else if (c != 0.0) anchored[a] = 1;  // coupled to a p = 0 particle
       }
       // Mirror pressure p_b + rho_0 g.(x_j - x_b): the known part goes to the right-hand side.
@@ -122,13 +126,13 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
     }
     if (!(diagonal > 0.0)) {
       // No fluid partner (a particle alone among dummies): the row cannot carry a pressure; p = 0.
-      row.clear();
-      row.emplace_back(static_cast<int>(row_index), static_cast<int>(row_index), 1.0);
+      rows.clear(row);
+      rows.add(row, static_cast<int>(row_index), 1.0);
       rhs[row_index] = 0.0;
       guess[row_index] = 0.0;
       continue;
     }
-    row.emplace_back(static_cast<int>(row_index), static_cast<int>(row_index), diagonal);
+    rows.add(row, static_cast<int>(row_index), diagonal);
     // -A p = -(rho_0 - rho*)/(rho_0 dt^2)
     // Target density: rho_0 (density-invariant, alpha = 1), or the mixed target
     // rho^n + alpha (rho_0 - rho^n) (see the header).
@@ -157,16 +161,17 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
     while (!stack.empty()) {
       const std::size_t a = stack.back();
       stack.pop_back();
-      for (const auto& t : rows[a]) {
-        const std::size_t b = particle_of[static_cast<std::size_t>(t.col())];
+      const std::size_t row = static_cast<std::size_t>(unknown[a]);
+      for (std::size_t k = 0; k < rows.size(row); ++k) {
+        const std::size_t b = particle_of[static_cast<std::size_t>(rows.column(row, k))];
         if (!reached[b]) { reached[b] = 1; stack.push_back(b); }
       }
     }
     for (std::size_t a = 0; a < n; ++a) {
       if (unknown[a] < 0 || reached[a]) continue;
       const long r = unknown[a];
-      rows[a].clear();
-      rows[a].emplace_back(static_cast<int>(r), static_cast<int>(r), 1.0);
+      rows.clear(static_cast<std::size_t>(r));
+      rows.add(static_cast<std::size_t>(r), static_cast<int>(r), 1.0);
       rhs[r] = 0.0;
       guess[r] = 0.0;
       ++report.floating;
@@ -175,22 +180,12 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
     // couplings (that particle's p is 0, a Dirichlet value).
     for (std::size_t a = 0; a < n; ++a) {
       if (unknown[a] < 0 || !reached[a]) continue;
-      auto& row = rows[a];
-      row.erase(std::remove_if(row.begin(), row.end(),
-                               [&](const Eigen::Triplet<double>& t) {
-                                 return t.col() != t.row() &&
-                                        !reached[particle_of[static_cast<std::size_t>(t.col())]];
-                               }),
-                row.end());
+      rows.filter(static_cast<std::size_t>(unknown[a]), [&](int column) {
+        return column == unknown[a] || reached[particle_of[static_cast<std::size_t>(column)]];
+      });
     }
   }
-  std::vector<Eigen::Triplet<double>> triplets;
-  std::size_t total = 0;
-  for (const auto& row : rows) total += row.size();
-  triplets.reserve(total);
-  for (const auto& row : rows) triplets.insert(triplets.end(), row.begin(), row.end());
-  SpMat matrix(unknowns, unknowns);
-  matrix.setFromTriplets(triplets.begin(), triplets.end());
+  const SpMat matrix = rows.compress();
 
   for (long i = 0; i < unknowns; ++i)
     if (!std::isfinite(rhs[i]) || !std::isfinite(guess[i])) {

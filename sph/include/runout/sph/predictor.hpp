@@ -12,7 +12,11 @@
 //   (L_eta v)_a = sum_b m_b (eta_a + eta_b)/(rho_a rho_b) F_ab/(r_ab^2 + eps^2) (v_a - v_b),
 //   F_ab = x_ab . grad_a W_ab,   solve (I - dt L_eta) v^{n+1} = v^dagger for both components in
 // one two-level aggregation CG (aggregation_cg.hpp; the matrix is symmetric for equal masses and
-// SPD), from a zero initial guess; wall dummies have v = 0 and eta_b = eta_a.
+// SPD); wall dummies have v = 0 and eta_b = eta_a. Initial guess: the solver passes v^n, the
+// previous step's solution, already shaped by the viscous operator (near-rigid where eta is
+// capped). Not v^dagger, whose residual -dt L_eta v^dagger is large in those stiff regions, and
+// which needed more iterations than a zero guess (numerics.md §1.5). Measured, Group A a = 0.6,
+// dx = 1 mm, first 0.06 s: 26551 iterations from zero, 20840 from v^n.
 // The Morris form drops div(eta grad v^T), non-zero where eta varies (documented limitation).
 
 #include <cstddef>
@@ -40,7 +44,8 @@ struct LinearSolveReport {
 };
 
 // In place: velocity[0, fluid_count) <- (I - dt L_eta)^-1 velocity. `density` per real point,
-// `viscosity` per fluid particle [Pa s]. Returns the summed iterations of both components.
+// `viscosity` per fluid particle [Pa s]; `initial_guess` (per fluid particle [m/s]) starts the
+// Krylov solve, nullptr: 0. Returns the summed iterations of both components.
 LinearSolveReport implicit_viscous_step(const std::vector<Vec2>& points,
                                         const NeighbourList& neighbours, std::size_t fluid_count,
                                         std::size_t real_count, double mass,
@@ -48,7 +53,8 @@ LinearSolveReport implicit_viscous_step(const std::vector<Vec2>& points,
                                         const std::vector<double>& viscosity,
                                         const CubicSplineKernel& kernel, double epsilon2,
                                         double dt, double rtol, long max_iterations,
-                                        std::vector<Vec2>& velocity);
+                                        std::vector<Vec2>& velocity,
+                                        const std::vector<Vec2>* initial_guess = nullptr);
 
 // The points of a step: [fluid | ghosts | wall dummies], as the operators index them.
 struct GhostLayout {
@@ -77,6 +83,7 @@ LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
                                        const std::vector<double>& viscosity,
                                        const CubicSplineKernel& kernel, double epsilon2,
                                        double dt, double rtol, long max_iterations,
-                                       std::vector<Vec2>& velocity);
+                                       std::vector<Vec2>& velocity,
+                                       const std::vector<Vec2>* initial_guess = nullptr);
 
 }  // namespace runout::sph
