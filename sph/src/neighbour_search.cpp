@@ -48,10 +48,17 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t first
     ++cell_start[point_cell[i] + 1];
   }
   for (std::size_t c = 0; c < cell_count; ++c) cell_start[c + 1] += cell_start[c];
+  // The points' indices and coordinates in cell order: a target's candidates are then read from
+  // nine contiguous runs of memory.
   std::vector<std::size_t> sorted(points.size());
+  std::vector<Vec2> sorted_position(points.size());
   {
     std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i) sorted[fill[point_cell[i]]++] = i;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const std::size_t k = fill[point_cell[i]]++;
+      sorted[k] = i;
+      sorted_position[k] = points[i];
+    }
   }
 
   const double radius2 = radius * radius;
@@ -64,13 +71,17 @@ NeighbourList find_neighbours(const std::vector<Vec2>& points, std::size_t first
       for (long jx = std::max(0L, cx - 1); jx <= std::min(nx - 1, cx + 1); ++jx) {
         const std::size_t c = static_cast<std::size_t>(jy * nx + jx);
         for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-          const std::size_t j = sorted[k];
-          if (j == target) continue;
-          const Vec2 d = p - points[j];
-          if (d.x * d.x + d.y * d.y < radius2) out.push_back(j);
+          const Vec2 d = p - sorted_position[k];
+          if (d.x * d.x + d.y * d.y < radius2 && sorted[k] != target) out.push_back(sorted[k]);
         }
       }
-    std::sort(out.begin(), out.end());
+    // Ascending index. Insertion sort: the nine runs are each ascending already.
+    for (std::size_t i = 1; i < out.size(); ++i) {
+      const std::size_t value = out[i];
+      std::size_t j = i;
+      for (; j > 0 && out[j - 1] > value; --j) out[j] = out[j - 1];
+      out[j] = value;
+    }
   };
 
   // One gather per target: each thread gathers a contiguous block of targets into its own
