@@ -32,16 +32,17 @@ Energies axisymmetric_energies(const std::vector<Vec2>& position, const std::vec
 }
 
 common::DepthProfile thickness_profile(const std::vector<Vec2>& position, double spacing,
-                                       double bin, double length) {
+                                       double bin, double length, double cut) {
   common::DepthProfile profile;
   double extent = length;
-  for (const Vec2& p : position) extent = std::max(extent, p.x + bin);
+  for (const Vec2& p : position)
+    if (p.x <= cut) extent = std::max(extent, p.x + bin);
   const std::size_t bins = static_cast<std::size_t>(std::ceil(extent / bin));
   profile.position.resize(bins);
   profile.thickness.assign(bins, 0.0);
   for (std::size_t i = 0; i < bins; ++i) profile.position[i] = (static_cast<double>(i) + 0.5) * bin;
   for (const Vec2& p : position) {
-    if (p.x < 0.0) continue;
+    if (p.x < 0.0 || p.x > cut) continue;
     const std::size_t i = std::min(bins - 1, static_cast<std::size_t>(p.x / bin));
     profile.thickness[i] = std::max(profile.thickness[i], p.y + 0.5 * spacing);
   }

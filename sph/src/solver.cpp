@@ -132,6 +132,11 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
   double front_threshold = spec.diagnostics.front_thickness;
   if (!(front_threshold > 0.0)) front_threshold = spec.material.mu_i.grain_diameter;
 
+  // The thickness profile of the body connected to the back wall (diagnostics.hpp).
+  auto body_profile = [&]() {
+    const double cut = particle_front(solver.positions(), solver.kernel().smoothing_length());
+    return thickness_profile(solver.positions(), scene.spacing, bin, length, cut);
+  };
   common::RunRecord record;
   auto add_row = [&]() {
     const Energies e =
@@ -142,7 +147,7 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
     common::TimeSeriesRow row;
     row.time = solver.time();
     row.front_position = common::front_position(
-        thickness_profile(solver.positions(), scene.spacing, bin, length), front_threshold);
+        body_profile(), front_threshold);
     row.kinetic_energy = e.kinetic;
     row.potential_energy = e.potential;
     row.mechanical_energy = e.kinetic + e.potential;
@@ -219,7 +224,7 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
   progress.finish(solver.time(), solver.steps());
 
   // 3. Final profile and summary.
-  record.final_profile = thickness_profile(solver.positions(), scene.spacing, bin, length);
+  record.final_profile = body_profile();
   common::RunSummary& summary = record.summary;
   summary.case_name = spec.name;
   summary.model = "sph";

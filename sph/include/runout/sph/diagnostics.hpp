@@ -5,12 +5,17 @@
 // per unit width [J/m] (axisymmetric: of the whole body [J]), Z the lab height above the foot of the back wall (the datum of
 // run_record.hpp): Z = -x sin(theta) + y cos(theta) in slope coordinates.
 // Thickness profile: bins of width `bin` along the bed from s = 0; in each bin the highest
-// particle centre plus dx/2 (the particle's own extent), 0 for an empty bin. The front is then
-// common::front_position of this profile. The paper's particle-based front (§3.1: "the position of
-// the particle that travels the shortest distance within this [single] layer") is ambiguous; the
-// reported particle_front is the foremost particle of the body connected to the back wall, gaps of
-// more than 2h along the bed cutting off saltating particles.
+// particle centre plus dx/2 (the particle's own extent), 0 for an empty bin. The paper's
+// particle-based front (§3.1: "the position of the particle that travels the shortest distance
+// within this [single] layer") is ambiguous; particle_front is the foremost particle of the body
+// connected to the back wall, a gap of more than 2h along the bed cutting off grains and clumps
+// that left the body. The front and the deposit of a run (solver.cpp) are those of that body:
+// thickness_profile with `cut` = particle_front, then common::front_position. Without the cut, a
+// clump of two or three detached particles stacked ahead of the deposit is a "layer" at least
+// d_s thick (measured, Group A a = 0.6, dx = d_s = 1 mm: one run of an ensemble put the front
+// 3 cm ahead of the body, delta_d/d_i 0.89 against 0.50-0.62 for the others).
 
+#include <limits>
 #include <vector>
 
 #include "runout/common/run_record.hpp"
@@ -29,8 +34,10 @@ Energies energies(const std::vector<Vec2>& position, const std::vector<Vec2>& ve
 Energies axisymmetric_energies(const std::vector<Vec2>& position, const std::vector<Vec2>& velocity,
                                const std::vector<double>& ring_mass, double gravity);
 
+// Particles with x > cut [m] are left out.
 common::DepthProfile thickness_profile(const std::vector<Vec2>& position, double spacing,
-                                       double bin, double length);
+                                       double bin, double length,
+                                       double cut = std::numeric_limits<double>::infinity());
 
 double particle_front(const std::vector<Vec2>& position, double smoothing_length);
 
