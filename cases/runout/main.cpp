@@ -5,6 +5,7 @@
 //   build/runout run CASE.toml --model sh --rheology mu_i --set savage_hutter.cells=800 --out out/x
 //   build/runout check CASE.toml                                             # validate, print effective case
 //   build/runout study convergence CASE.toml --model sh                      # error against run time
+//   build/runout study spread CASE.toml --model sph --members 6              # ISPH run-to-run spread
 //   build/runout benchmark sh                                                # speed figures
 //   build/runout benchmark sph --threads 1,2                                 # thread scaling
 //
@@ -72,6 +73,12 @@ int main(int argc, char** argv) {
                           "section.key=v1,v2,... replaces the default ladders (repeatable)")
       ->allow_extra_args(false);
 
+  auto* spread = study->add_subcommand("spread", "run-to-run sensitivity of the ISPH model: an ensemble of perturbed lattices");
+  add_case_options(*spread, options, true);
+  long members = 6;
+  spread->add_option("--members", members, "ensemble size: the case as given plus members - 1 perturbed lattices")
+      ->capture_default_str();
+
   auto* benchmark = app.add_subcommand("benchmark", "speed figures (particle-steps/s, wall time)");
   std::string which = "all";
   std::string cases_directory = "cases/column_collapse";
@@ -95,6 +102,7 @@ int main(int argc, char** argv) {
     if (*run) return runout::app::run_command(options);
     if (*check) return runout::app::check_command(options);
     if (*convergence) return runout::app::study_convergence_command(options, ladders);
+    if (*spread) return runout::app::study_spread_command(options, members);
     if (*benchmark) return runout::app::benchmark_command(which, cases_directory, benchmark_quiet, benchmark_threads);
   } catch (const runout::common::CaseError& error) {
     std::cerr << "runout: " << error.what() << "\n";

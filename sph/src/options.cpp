@@ -90,6 +90,7 @@ SphOptions read_options(common::CaseDocument& document) {
   o.viscosity_ratio_cap =
       s.number("viscosity_ratio_cap", o.viscosity_ratio_cap, Range::positive(), "-");
   o.max_steps = s.integer("max_steps", o.max_steps, 1, 1000000000L);
+  o.perturbation_seed = s.integer("perturbation_seed", o.perturbation_seed, 0, 1000000000L);
   o.end_when_stopped = s.boolean("end_when_stopped", o.end_when_stopped);
   o.profile_bin = s.number("profile_bin_m", o.profile_bin, Range::non_negative(), "m");
   o.energy_growth_limit =

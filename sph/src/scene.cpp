@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <random>
 
 namespace runout::sph {
 
@@ -95,6 +97,16 @@ Scene build_collapse_scene(const common::CaseSpec& spec, const SphOptions& optio
   scene.x_max = length + 10.0 * h;
   scene.y_min = -options.wall_layers * dx;
   scene.y_max = 20.0 * top + 1.0;
+  if (options.perturbation_seed > 0) {
+    // A random displacement of length up to 1e-6 dx, uniform over the disc (options.hpp).
+    std::mt19937_64 generator(static_cast<std::uint64_t>(options.perturbation_seed));
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (Vec2& p : scene.fluid) {
+      const double radius = 1e-6 * dx * std::sqrt(unit(generator));
+      const double angle = 2.0 * M_PI * unit(generator);
+      p += Vec2{radius * std::cos(angle), radius * std::sin(angle)};
+    }
+  }
   return scene;
 }
 

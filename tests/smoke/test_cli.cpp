@@ -187,3 +187,19 @@ TEST(Smoke, SphRunWritesTheStationVelocityProfile) {
 }
 
 }  // namespace
+
+TEST(Smoke, SpreadStudyRunsPerturbedMembersAndRefusesTheDepthAveragedModel) {
+  const fs::path out = fresh_directory("spread");
+  const std::string default_case = (source / "cases/column_collapse/group_a/a0.6.toml").string();
+  const std::string coarse = " --set sph.spacing_m=0.004 --set run.end_time_s=0.02 --set run.write_fields=false";
+  const Result result = run("study spread " + default_case + " --model sph --rheology coulomb --members 2 --quiet --out " +
+                            out.string() + coarse);
+  ASSERT_EQ(result.status, 0) << result.output;
+  const std::string csv = read_file(out / "spread_sph_coulomb.csv");
+  // Header and one line per member.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;
+  EXPECT_NE(result.output.find("delta_d/d_i  mean"), std::string::npos) << result.output;
+  // The perturbation seed is a checked key; the depth-averaged model has no spread to sample.
+  EXPECT_EQ(run("study spread " + default_case + " --model sh --members 2" + coarse).status, 2);
+  EXPECT_EQ(run("check " + default_case + " --set sph.perturbation_seed=-1").status, 2);
+}

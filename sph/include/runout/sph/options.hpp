@@ -87,6 +87,11 @@ struct SphOptions {
   // conditioning of the implicit viscous solve stays bounded (key: viscosity_ratio_cap).
   double viscosity_ratio_cap = 1e6;
   long max_steps = 5000000;         // guard against a collapsing time step (key: max_steps)
+  // If > 0: every fluid particle of a collapse starts displaced by a random vector of length up to
+  // 1e-6 dx (std::mt19937_64 seeded with this), one member of an ensemble that samples how much
+  // of a result is run-to-run sensitivity (`runout study spread`); 0: the exact lattice
+  // (key: perturbation_seed).
+  long perturbation_seed = 0;
   // End the run once the stop detector (runout_metrics.hpp, the one the summary reports) has
   // established the stop, as the depth-averaged model does (key: end_when_stopped).
   bool end_when_stopped = true;
