@@ -467,8 +467,10 @@ StepStatistics IsphSolver::step(double dt) {
   if (options_.predictor == PredictorKind::semi_implicit && max_viscosity_ > 0.0) {
     start = Clock::now();
     LinearSolveReport viscous;
-    // Initial guess v^n, the previous step's solution (predictor.hpp).
-    const std::vector<Vec2>* guess = &velocity_;
+    // Initial guess: v^n extrapolated linearly from v^{n-1}, 2 v^n - v^{n-1} (predictor.hpp).
+    std::vector<Vec2> guess(velocity_);
+    if (previous_velocity_.size() == nf)
+      for (std::size_t a = 0; a < nf; ++a) guess[a] = 2.0 * velocity_[a] - previous_velocity_[a];
     if (ng > 0) {
       GhostLayout layout;
       layout.fluid_count = nf;
@@ -480,12 +482,12 @@ StepStatistics IsphSolver::step(double dt) {
       viscous = ghosted_viscous_step(points, list, layout, nr, planar_mass, density_all, viscosity_,
                                      kernel_, options_.regularising_length2 * h * h, dt,
                                      options_.viscous_rtol, options_.ppe_max_iterations,
-                                     velocity_new, guess);
+                                     velocity_new, &guess);
     } else {
       viscous = implicit_viscous_step(points, list, nf, nr, mass_, density_all, viscosity_, kernel_,
                                       options_.regularising_length2 * h * h, dt,
                                       options_.viscous_rtol, options_.ppe_max_iterations,
-                                      velocity_new, guess);
+                                      velocity_new, &guess);
     }
     timers_.viscous += seconds_since(start);
     if (!viscous.success) {
@@ -501,6 +503,7 @@ StepStatistics IsphSolver::step(double dt) {
 
   // 6. Positions, eq. (20).
   double max_acceleration = 0.0;
+  previous_velocity_ = velocity_;
   for (std::size_t a = 0; a < nf; ++a) {
     max_acceleration = std::max(max_acceleration, norm(velocity_new[a] - velocity_[a]) / dt);
     position_[a] = position_[a] + (0.5 * dt) * (velocity_[a] + velocity_new[a]);

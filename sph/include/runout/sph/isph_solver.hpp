@@ -127,6 +127,7 @@ class IsphSolver {
   double reference_density_;
   PpeSourceKind source_;
   std::vector<Vec2> position_, velocity_;
+  std::vector<Vec2> previous_velocity_;  // v^{n-1}, for the viscous solve's initial guess
   std::vector<double> pressure_, density_, viscosity_;
   std::vector<char> free_surface_;
   std::vector<double> ring_mass_, wall_ring_mass_;  // axisymmetric only [kg/rad]
