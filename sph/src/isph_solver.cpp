@@ -312,8 +312,9 @@ StepStatistics IsphSolver::step(double dt) {
   start = Clock::now();
   std::vector<double> density_star;
   std::vector<double> planar_mass_star;  // mu_a = m_a / r_a* per fluid particle (axisymmetric)
+  std::vector<double> ring_mass_star;
   if (axisymmetric) {
-    std::vector<double> ring_mass_star(ring_mass_);
+    ring_mass_star = ring_mass_;
     for (std::size_t parent : ghosts_star.parent) ring_mass_star.push_back(-ring_mass_[parent]);
     ring_mass_star.insert(ring_mass_star.end(), wall_ring_mass_.begin(), wall_ring_mass_.end());
     density_star = ring_density(points_star, list_star, nf, nr_star, ring_mass_star, kernel_);
@@ -359,6 +360,19 @@ StepStatistics IsphSolver::step(double dt) {
   ppe.mass = mass_;
   if (axisymmetric) ppe.planar_mass = &planar_mass_star;
   ppe.density = &density_star;
+  // With the own-mirror offset the Neumann condition carries the gravity flux through the walls:
+  // the compression of the gravity predictor against the dummies leaves the source
+  // (PpeInput::own_mirror_offset).
+  std::vector<double> source_density;
+  if (options_.ppe_own_mirror_offset && options_.wall_neumann == WallNeumannKind::hydrostatic &&
+      source_ != PpeSourceKind::divergence_free) {
+    source_density = density_star;
+    const std::vector<double> compression = wall_gravity_compression(
+        points_star, list_star, nf, nf + ng_star, nr_star, mass_, (0.5 * dt * dt) * scene_.gravity,
+        kernel_, axisymmetric ? &ring_mass_star : nullptr);
+    for (std::size_t a = 0; a < nf; ++a) source_density[a] -= compression[a];
+    ppe.source_density = &source_density;
+  }
   ppe.reference_density = reference_density_;
   ppe.gravity = scene_.gravity;
   ppe.hydrostatic_mirrors = options_.wall_neumann == WallNeumannKind::hydrostatic;

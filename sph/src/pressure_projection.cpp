@@ -57,6 +57,29 @@ void add_periodic_mirrors(MirrorSet& mirrors, const std::vector<Vec2>& fluid,
   }
 }
 
+std::vector<double> wall_gravity_compression(const std::vector<Vec2>& points,
+                                             const NeighbourList& neighbours,
+                                             std::size_t fluid_count, std::size_t wall_begin,
+                                             std::size_t wall_end, double mass,
+                                             Vec2 displacement, const CubicSplineKernel& kernel,
+                                             const std::vector<double>* ring_mass) {
+  std::vector<double> compression(fluid_count, 0.0);
+  const long n = static_cast<long>(fluid_count);
+#pragma omp parallel for schedule(static)
+  for (long ia = 0; ia < n; ++ia) {
+    const std::size_t a = static_cast<std::size_t>(ia);
+    double sum = 0.0;
+    for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
+      const std::size_t w = neighbours.indices[k];
+      if (w < wall_begin || w >= wall_end) continue;
+      const double mass_w = ring_mass ? (*ring_mass)[w] : mass;
+      sum += mass_w * dot(kernel.gradient(points[a] - points[w]), displacement);
+    }
+    compression[a] = ring_mass ? sum / points[a].x : sum;
+  }
+  return compression;
+}
+
 PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressure) {
   using SpMat = Eigen::SparseMatrix<double, Eigen::RowMajor>;
   const auto& points = *in.points;
@@ -142,7 +165,9 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
             : in.reference_density;
     // Compression only: a kernel-sum deficit (near the free surface, a dilating granular layer)
     // does not pull particles together.
-    const double excess = in.compression_only ? std::min(0.0, target - rho[a]) : target - rho[a];
+    const double rho_source = in.source_density ? (*in.source_density)[a] : rho[a];
+    const double excess =
+        in.compression_only ? std::min(0.0, target - rho_source) : target - rho_source;
     rhs[row_index] = in.velocity_divergence
                          ? -(*in.velocity_divergence)[a] / in.dt - mirror_source
                          : -excess / (in.reference_density * dt2) - mirror_source;

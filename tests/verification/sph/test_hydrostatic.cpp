@@ -112,3 +112,62 @@ TEST(Hydrostatic, GranularCompressionOnlySourceStaysPut) {
   EXPECT_LT(fine.pressure_error, 0.10);
   expect_at_rest(coarse, fine);
 }
+
+namespace {
+
+// First-step PPE pressure of the box released from the lattice at rest, against the hydrostatic
+// field: RMS over the interior of the central half and the mean of the bed row, / (rho_0 g H).
+struct FirstStep {
+  double rms = 0.0;
+  double bed_row = 0.0;
+};
+
+FirstStep first_step(bool own_mirror_offset) {
+  const double width = 0.16, depth = 0.04, dx = 2e-3;
+  SphOptions options;
+  options.spacing = dx;
+  options.ppe_source = PpeSourceKind::compression_only;
+  options.ppe_own_mirror_offset = own_mirror_offset;
+  const rh::Material material = scenes::granular_material();
+  IsphSolver solver(scenes::box_scene(width, depth, dx, material.bulk_density), material,
+                    rh::RheologyKind::coulomb, options);
+  solver.step(solver.stable_time_step());
+  const double rho0 = solver.reference_density(), g = 9.81;
+  FirstStep r;
+  double sum = 0.0, bed = 0.0;
+  long count = 0, bed_count = 0;
+  for (std::size_t a = 0; a < solver.positions().size(); ++a) {
+    const Vec2 x = solver.positions()[a];
+    if (std::abs(x.x - 0.5 * width) > 0.25 * width || solver.free_surface()[a]) continue;
+    const double exact = runout::problems::hydrostatic_pressure(rho0, g, depth - 0.5 * dx, x.y);
+    const double e = (solver.pressure()[a] - exact) / (rho0 * g * depth);
+    sum += e * e;
+    ++count;
+    if (x.y < dx) { bed += e; ++bed_count; }
+  }
+  r.rms = std::sqrt(sum / static_cast<double>(count));
+  r.bed_row = bed / static_cast<double>(bed_count);
+  return r;
+}
+
+}  // namespace
+
+TEST(Hydrostatic, OwnMirrorNeumannFirstStepIsHydrostatic) {
+  // A lattice at rest (rho* = rho_0 inside, deficits near the surface clipped by the
+  // compression-only source) with the consistent Neumann condition (own-mirror offset, the
+  // dummies' gravity compression out of the source, PpeInput::own_mirror_offset): the linear
+  // field p = rho_0 g (H - dx/2 - y) makes every interior row of eq. (18) vanish (the pairwise
+  // Laplacian of a linear field over a lattice neighbourhood completed by the hydrostatic
+  // mirrors is zero), so the first PPE solve is hydrostatic up to the rows within 2h below the
+  // free surface, whose one-sided stencils (the p = 0 rows sit at the particle centres) shift the
+  // field below uniformly: measured RMS 0.008 and bed row -0.008. Without the own-mirror term
+  // the bed flux misses ~0.4 rho_0 g per mirror pair (measured bed row -0.15; with the term but
+  // the dummies' compression kept in the source, +0.23: the flux counted twice).
+  const FirstStep consistent = first_step(true);
+  const FirstStep dropped = first_step(false);
+  std::printf("first step: own-mirror offset RMS %.4f, bed row %+.4f; dropped RMS %.4f, bed row "
+              "%+.4f\n", consistent.rms, consistent.bed_row, dropped.rms, dropped.bed_row);
+  EXPECT_LT(consistent.rms, 0.02);             // 2 % of rho_0 g H: the discrete solution is linear
+  EXPECT_LT(std::abs(consistent.bed_row), 0.02);
+  EXPECT_GT(std::abs(dropped.bed_row), 0.05);  // the O(1) bed-flux error the term removes
+}

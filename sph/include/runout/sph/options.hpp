@@ -51,9 +51,11 @@ struct SphOptions {
   double ppe_mixed_relaxation = 0.1;  // alpha of the mixed source, (0, 1] (key: ppe_mixed_relaxation)
   WallNeumannKind wall_neumann = WallNeumannKind::hydrostatic;   // key: wall_neumann
   PressureGradientKind pressure_gradient = PressureGradientKind::symmetric;  // key: pressure_gradient
-  // Keep the hydrostatic offset of a particle's own bed mirror in the PPE (PpeInput::
-  // own_mirror_offset: the consistent Neumann term; default false, the measured reason there)
-  // (key: ppe_own_mirror_offset).
+  // Keep the hydrostatic offset of a particle's own bed mirror in the PPE and take the gravity
+  // predictor's compression against the wall dummies out of the source (PpeInput::
+  // own_mirror_offset, wall_gravity_compression: the consistent Neumann term; with
+  // wall_neumann = "hydrostatic"; the divergence-free source keeps its wall flux); default false,
+  // the measured reason there (key: ppe_own_mirror_offset).
   bool ppe_own_mirror_offset = false;
   double viscous_rtol = 1e-8;       // relative residual of the viscous CG solve (key: viscous_rtol)
   double cfl = 0.1;                 // C_u of dt = C_u h / U_max (key: cfl, (0, 0.5])

@@ -67,6 +67,10 @@ struct PpeInput {
   const std::vector<double>* mirror_shift = nullptr;  // MirrorSet::shift, nullptr: no images
   double mass = 0.0;
   const std::vector<double>* density = nullptr;  // rho* per fluid particle
+  // rho* of the source term per fluid particle [kg/m^3], if it differs from `density` (which
+  // still weights c_ab): the solver passes rho* less wall_gravity_compression() with the
+  // own-mirror offset (see there); nullptr: `density`.
+  const std::vector<double>* source_density = nullptr;
   double reference_density = 0.0;                // rho_0
   // Mixed source (Asai et al. 2012 form, numerics.md §1.6): with rho^n given, the target density
   // is rho^n + relaxation (rho_0 - rho^n): the compression of this step plus a fraction of the
@@ -80,14 +84,26 @@ struct PpeInput {
   // the right-hand side. This is what the hydrostatic Neumann condition requires, and the PPE then
   // converges at second order with hydrostatic mirrors (tests/unit/sph/
   // test_axisymmetric_operators.cpp); false drops that term, an O(1) error in the bed flux of
-  // about 0.4 rho_0 |g| at h = 1.3 dx. Default false, for now, because the granular results move
-  // with it and the coarse collapse checks fail: Group A a = 0.6 at dx = 2 mm (case file),
-  // delta_d/d_i 0.61 -> 0.53 (Coulomb) and 0.54 -> 0.64 (mu(I)), at dx = 1 mm 0.549 -> 0.478
-  // (Coulomb); the largest rise of E_m over E_m(0) 2.2e-3 -> 0.9e-3 (Coulomb), 0.5e-3 -> 1.1e-3
-  // (mu(I)); at dx = 2.5 mm (tests/verification/sph/test_collapse.cpp, test_velocity_profile.cpp)
-  // 1.4e-3 and 5.5e-3 against the 1e-3 criterion, and the lowest particle at the Fig. 5 station
-  // moves as fast as the surface (the no-slip check fails). The symmetric pressure gradient
-  // with Adami dummies has to be made consistent with the corrected Neumann term first.
+  // about 0.4 rho_0 |g| at h = 1.3 dx.
+  // With the term the Neumann condition carries the whole gravity flux through the bed, so the
+  // solver takes the compression the gravity predictor causes against the wall dummies out of
+  // the kernel-sum source (source_density, wall_gravity_compression()); kept, it counts that flux
+  // twice. Measured on a lattice at rest (box 0.16 m x 0.04 m, dx = 2 mm, compression-only
+  // source), first-step bed-row pressure error / (rho_0 g H): -0.15 without the term, +0.23 with
+  // it and the compression kept, -0.008 with both (test_hydrostatic.cpp).
+  // Default false, for now, because of the collapse: with the consistent condition the PPE holds
+  // the weight of the material at ANY density rho* <= rho_0, so with the compression-only source
+  // dilation costs nothing (a column dilated to rho*/rho_0 = 0.94 stays put; without the term
+  // 0.15 of the support has to come from compression and the same column settles by 0.13 dx,
+  // mean rho*/rho_0 0.942 -> 0.957). A flowing layer then dilates more (Group A a = 0.6,
+  // dx = 2 mm, interior mean rho*/rho_0 at t = 0.25 s: 0.951 without the term, 0.927 with), the
+  // bed row thins and the no-slip hold on it weakens: at dx = 2.5 mm the checks of
+  // test_collapse.cpp (mu(I): largest E_m rise 1.4e-2 E_m(0)), test_convergence.cpp (dx = 4 mm:
+  // 6.8e-3) and test_velocity_profile.cpp (lowest particle at 0.68 of the top speed) fail.
+  // delta_d/d_i of the case file with the term: 0.587 (Coulomb) and 0.503 (mu(I)) at dx = 2 mm
+  // (0.611, 0.544 without), 0.559 and 0.481 at dx = 1 mm (0.549, 0.480 without). The coarse runs
+  // are sensitive to the time step: cfl 0.09-0.11 moves delta_d/d_i of mu(I) by up to 0.23
+  // without the term (dx = 2 and 2.5 mm) and by up to 1.0 with it (dx = 2.5 mm).
   bool own_mirror_offset = false;
   // Source min(0, target - rho*): only compression drives the pressure.
   bool compression_only = false;
@@ -107,6 +123,18 @@ struct PpeInput {
   double rtol = 1e-8;
   long max_iterations = 10000;
 };
+
+// Compression of rho* against the wall dummies [wall_begin, wall_end) of `points` caused by the
+// gravity part displacement = dt^2 g / 2 of the predictor's x* = x^n + dt (v^n + v*)/2, to first
+// order: sum_w m_w grad_a W(x*_a - x_w) . displacement per fluid particle [kg/m^3] (planar, all
+// masses `mass`); axisymmetric (`ring_mass` per point, nullptr: planar): divided by r_a, as in
+// ring_density(). The hydrostatic Neumann condition with the own-mirror offset carries this flux.
+std::vector<double> wall_gravity_compression(const std::vector<Vec2>& points,
+                                             const NeighbourList& neighbours,
+                                             std::size_t fluid_count, std::size_t wall_begin,
+                                             std::size_t wall_end, double mass,
+                                             Vec2 displacement, const CubicSplineKernel& kernel,
+                                             const std::vector<double>* ring_mass = nullptr);
 
 // Solves eq. (18); `pressure` (per fluid particle) is the warm start on entry and p^{t+1} on exit
 // (exactly 0 on the free surface).
