@@ -45,12 +45,18 @@ Checks energy_checks(const common::RunRecord& record) {
 
 }  // namespace
 
+// Over a band of time steps (cfl 0.09, 0.1, 0.11), not at one: at this resolution a single run's
+// details depend on the step sequence (measured with free_surface_max_compression = 0: an E_m
+// rise of 8.3e-3 E_m(0) with mu(I) at cfl 0.11, none at 0.1).
 TEST(Collapse, CoulombAndMuIRunToRest) {
   const common::CaseSpec spec = group_a_case();
   sph::SphOptions options;
   options.spacing = 2.5e-3;  // 33 x 20 particles: a smoke-level resolution
   common::RunControl control;
+  for (const double cfl : {0.09, 0.1, 0.11})
   for (rh::RheologyKind kind : {rh::RheologyKind::coulomb, rh::RheologyKind::mu_i}) {
+    SCOPED_TRACE("cfl " + std::to_string(cfl) + ", " + rh::to_string(kind));
+    options.cfl = cfl;
     const common::RunRecord record = sph::simulate(spec, options, kind, control);
     const auto& s = record.summary;
     const Checks e = energy_checks(record);

@@ -54,13 +54,13 @@ double kendall_tau(const std::vector<double>& height, const std::vector<double>&
   return pairs > 0.0 ? (concordant - discordant) / pairs : 0.0;
 }
 
-}  // namespace
-
-TEST(CollapseVelocityProfile, StationProfileOfACoarseCollapse) {
+void check_station_profile(double cfl) {
+  SCOPED_TRACE("cfl " + std::to_string(cfl));
   const common::CaseSpec spec = group_a_case();
   sph::SphOptions options;
   options.spacing = 2.5e-3;          // 33 x 20 particles: a smoke-level resolution
   options.profile_interval = 0.02;   // the default: about 15 profiles over the flow
+  options.cfl = cfl;
   common::RunControl control;
   const common::RunRecord record = sph::simulate(spec, options, rh::RheologyKind::coulomb, control);
   const auto& counters = record.summary.counters;
@@ -152,4 +152,13 @@ TEST(CollapseVelocityProfile, StationProfileOfACoarseCollapse) {
   ASSERT_LT(bin, record.final_profile.thickness.size());
   EXPECT_NEAR(last.surface_height + options.spacing / 2.0, record.final_profile.thickness[bin],
               2.0 * options.spacing);
+}
+
+}  // namespace
+
+// The checks must hold over a band of time steps, not at one: at this resolution a single run's
+// details depend on the step sequence (measured: with free_surface_max_compression = 0 the basal
+// particle slid at 0.59 of the top speed at cfl 0.09 and not at 0.1).
+TEST(CollapseVelocityProfile, StationProfileOfACoarseCollapse) {
+  for (const double cfl : {0.09, 0.1, 0.11}) check_station_profile(cfl);
 }

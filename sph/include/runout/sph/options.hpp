@@ -65,9 +65,16 @@ struct SphOptions {
   PredictorKind predictor = PredictorKind::semi_implicit;          // key: predictor
   StressGradientKind stress_gradient = StressGradientKind::symmetric;  // key: stress_gradient
   double free_surface_threshold = 0.3;  // c_1 of h |sum V grad W| > c_1 (key: free_surface_threshold)
-  // If > 0: a particle with rho* > (1 + this) rho_0 is never free surface; 0: off (default)
-  // (key: free_surface_max_compression).
-  double free_surface_max_compression = 0.0;
+  // If > 0: a particle with rho* > (1 + this) rho_0 is never free surface; 0: off
+  // (key: free_surface_max_compression). Default 0.03: at the front toe of a collapse the
+  // geometric test flags particles squeezed together (the initial gate face, 0.1–0.3 dx apart,
+  // 11–16 % compressed); with p = 0 they stay clumped and release their energy in single-step
+  // kicks. Measured, Group A a = 0.6 to 0.35 s, cfl 0.09, 0.095, 0.1, 0.105, 0.11, both
+  // rheologies: runs with an E_m rise above 1e-3 E_m(0) or a sliding basal particle at the Fig. 5
+  // station (speed > 0.5 of the top speed), the checks of tests/verification/sph, were 4 of 10
+  // (dx = 2 mm) and 2 of 10 (2.5 mm) with 0, 1 of 10 and 0 of 10 with 0.03; Coulomb delta_d/d_i
+  // at 2.5 mm 0.466-0.476 with 0, 0.527 in all five with 0.03.
+  double free_surface_max_compression = 0.03;
   // If > 0: a fluid particle with rho* < this x rho_0 is free surface as well (the number-density
   // criterion of MPS, Koshizuka & Oka 1996, Nucl. Sci. Eng. 123, beta = 0.97 there): fragments,
   // splashes and the roof of an entrained air cavity, which the geometric test sees as interior,
