@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "atomic_text.hpp"
 #include "case_loading.hpp"
 #include "commands.hpp"
 #include "model_runner.hpp"
@@ -78,9 +79,7 @@ void compare_deposits(std::ostream& out, const fs::path& directory, const std::v
     csv << "\n";
   }
   const fs::path path = directory / "deposits.csv";
-  const fs::path tmp = path.string() + ".tmp";
-  { std::ofstream file(tmp); file << csv.str(); }
-  fs::rename(tmp, path);
+  write_text_atomically(path, csv.str());
   for (std::size_t i = 0; i < runs.size(); ++i) {
     for (std::size_t j = 0; j < runs.size(); ++j) {
       if (runs[i].model == "savage_hutter" && runs[j].model == "sph" && runs[i].rheology == runs[j].rheology) {

@@ -18,6 +18,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "atomic_text.hpp"
 #include "case_loading.hpp"
 #include "commands.hpp"
 #include "model_runner.hpp"
@@ -118,9 +119,7 @@ int study_spread_command(const CommonOptions& options, long members) {
     print("h_inf/d_i", height);
     print("stop [s]", stop);
     const fs::path csv_path = out / ("spread_sph_" + common::rheology::to_string(rheology) + ".csv");
-    const fs::path tmp = csv_path.string() + ".tmp";
-    { std::ofstream file(tmp); file << csv.str(); }
-    fs::rename(tmp, csv_path);
+    write_text_atomically(csv_path, csv.str());
     std::printf("csv: %s\n", csv_path.string().c_str());
   }
   return 0;

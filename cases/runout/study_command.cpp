@@ -16,6 +16,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "atomic_text.hpp"
 #include "case_loading.hpp"
 #include "commands.hpp"
 #include "model_runner.hpp"
@@ -220,9 +221,7 @@ int study_convergence_command(const CommonOptions& options, const std::vector<st
         for (auto& ch : key_name) if (ch == '.') ch = '_';
         const fs::path csv_path = out / ("study_" + model_short_name(model) + "_" +
                                          common::rheology::to_string(rheology) + "_" + key_name + ".csv");
-        const fs::path tmp = csv_path.string() + ".tmp";
-        { std::ofstream file(tmp); file << csv.str(); }
-        fs::rename(tmp, csv_path);
+        write_text_atomically(csv_path, csv.str());
         std::printf("csv: %s\n", csv_path.string().c_str());
       }
     }

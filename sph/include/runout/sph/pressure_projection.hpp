@@ -103,7 +103,8 @@ struct PpeInput {
   // delta_d/d_i of the case file with the term: 0.587 (Coulomb) and 0.503 (mu(I)) at dx = 2 mm
   // (0.611, 0.544 without), 0.559 and 0.481 at dx = 1 mm (0.549, 0.480 without). The coarse runs
   // are sensitive to the time step: cfl 0.09-0.11 moves delta_d/d_i of mu(I) by up to 0.23
-  // without the term (dx = 2 and 2.5 mm) and by up to 1.0 with it (dx = 2.5 mm).
+  // without the term (dx = 2 and 2.5 mm) and by up to 1.0 with it (dx = 2.5 mm). (All measured
+  // with SphOptions::free_surface_max_compression = 0, its default before 2026-12-13.)
   bool own_mirror_offset = false;
   // Source min(0, target - rho*): only compression drives the pressure.
   bool compression_only = false;
