@@ -97,7 +97,9 @@ double counter(const common::RunSummary& summary, const std::string& name) {
 double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 void benchmark_sph(const fs::path& cases, std::vector<int> threads) {
-  std::printf("ISPH benchmark\n");
+  // The wait policy changes the 2-thread figures by 20 % or more (benchmarks/README.md).
+  const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
+  std::printf("ISPH benchmark (OMP_WAIT_POLICY=%s)\n", wait_policy ? wait_policy : "unset");
   if (threads.empty()) threads.push_back(omp_get_max_threads());
   const std::string shallow = (cases / "group_a" / "a0.6.toml").string();
   double first_rate = 0.0;
