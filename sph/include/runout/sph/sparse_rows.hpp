@@ -7,6 +7,7 @@
 // per-step triplet vectors, sort and copy cost about as much as the entries themselves
 // (measured with perf: about 8 % of a collapse run).
 
+#include <cassert>
 #include <cstddef>
 #include <vector>
 
@@ -21,6 +22,7 @@ class SparseRows {
 
   // Row i may be written by one thread while other rows are written by others.
   void add(std::size_t row, int column, double value) {
+    assert(count_[row] < begin_[row + 1] - begin_[row] && "SparseRows: row capacity exceeded");
     const std::size_t k = begin_[row] + count_[row]++;
     column_[k] = column;
     value_[k] = value;
