@@ -16,16 +16,6 @@ namespace rh = runout::common::rheology;
 
 namespace {
 
-common::CaseSpec group_a_case() {
-  common::CaseSpec spec;
-  spec.name = "group_a_a0.6_coarse";
-  spec.column.width = 0.083;   // d_i [m], Liang & He Table 1 group A
-  spec.column.height = 0.05;   // h_i [m], a = 0.6
-  spec.material = sph::scenes::granular_material();
-  spec.run.end_time = 0.35;    // [s]; the paper's a = 0.6 collapse is at rest well before
-  spec.run.write_fields = false;
-  return spec;
-}
 
 struct Checks {
   double max_energy_rise = 0.0;  // max_t [E_m(t) - min_{s<=t} E_m(s)] [J/m]
@@ -49,7 +39,7 @@ Checks energy_checks(const common::RunRecord& record) {
 // details depend on the step sequence (measured with free_surface_max_compression = 0: an E_m
 // rise of 8.3e-3 E_m(0) with mu(I) at cfl 0.11, none at 0.1).
 TEST(Collapse, CoulombAndMuIRunToRest) {
-  const common::CaseSpec spec = group_a_case();
+  const common::CaseSpec spec = sph::scenes::group_a_case("group_a_a0.6_coarse", 0.35);
   sph::SphOptions options;
   options.spacing = 2.5e-3;  // 33 x 20 particles: a smoke-level resolution
   common::RunControl control;

@@ -27,13 +27,8 @@ using namespace runout;
 namespace rh = runout::common::rheology;
 
 TEST(Convergence, CoarseGroupALadderCoulomb) {
-  common::CaseSpec spec;
-  spec.name = "group_a_a0.6_convergence_smoke";
-  spec.column.width = 0.083;  // d_i [m], Liang & He 2014 Table 1, group A
-  spec.column.height = 0.05;  // h_i [m], a = 0.6
-  spec.material = sph::scenes::granular_material();
-  spec.run.end_time = 0.2;    // [s], mid-collapse (the column stops at about 0.3 s)
-  spec.run.write_fields = false;
+  // To t = 0.2 s: mid-collapse (the column stops at about 0.3 s).
+  const common::CaseSpec spec = sph::scenes::group_a_case("group_a_a0.6_convergence_smoke", 0.2);
   const double rho = spec.material.bulk_density, g = spec.gravity;
   const double d = spec.column.width, h = spec.column.height;
   // E_g(0) of the continuum column, Liang & He 2014 §3.1: rho g d_i h_i^2 / 2 [J/m] (1.62 J/m).

@@ -2,8 +2,10 @@
 // Small scenes shared by the ISPH verification tests.
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
+#include "runout/common/case_spec.hpp"
 #include "runout/common/rheology/material.hpp"
 #include "runout/common/run_record.hpp"
 #include "runout/sph/scene.hpp"
@@ -20,6 +22,20 @@ inline common::rheology::Material granular_material() {
   m.regularisation.kind = common::rheology::RegularisationKind::shear_rate_smoothing;
   m.regularisation.shear_rate_floor = 1e-3;
   return m;
+}
+
+// The Group A a = 0.6 column of Liang & He 2014 Table 1 (d_i = 0.083 m, h_i = 0.05 m) of this
+// material on a horizontal bed, no field output; end time [s]: the a = 0.6 collapse is at rest
+// before 0.35 s.
+inline common::CaseSpec group_a_case(const std::string& name, double end_time) {
+  common::CaseSpec spec;
+  spec.name = name;
+  spec.column.width = 0.083;   // d_i [m]
+  spec.column.height = 0.05;   // h_i [m], a = 0.6
+  spec.material = granular_material();
+  spec.run.end_time = end_time;
+  spec.run.write_fields = false;
+  return spec;
 }
 
 inline common::rheology::Material water(double viscosity) {

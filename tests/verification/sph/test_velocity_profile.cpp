@@ -25,16 +25,6 @@ namespace rh = runout::common::rheology;
 
 namespace {
 
-common::CaseSpec group_a_case() {
-  common::CaseSpec spec;
-  spec.name = "group_a_a0.6_profile";
-  spec.column.width = 0.083;   // d_i [m], Liang & He Table 1 group A
-  spec.column.height = 0.05;   // h_i [m], a = 0.6
-  spec.material = sph::scenes::granular_material();
-  spec.run.end_time = 0.35;    // [s]; the a = 0.6 collapse is at rest before (test_collapse.cpp)
-  spec.run.write_fields = false;
-  return spec;
-}
 
 // Kendall's tau between height and speed, speed differences below `tolerance` counted as ties:
 // +1 for a speed that increases upward, 0 for no trend. The tolerance is the static/flowing speed
@@ -56,7 +46,7 @@ double kendall_tau(const std::vector<double>& height, const std::vector<double>&
 
 void check_station_profile(double cfl) {
   SCOPED_TRACE("cfl " + std::to_string(cfl));
-  const common::CaseSpec spec = group_a_case();
+  const common::CaseSpec spec = sph::scenes::group_a_case("group_a_a0.6_profile", 0.35);
   sph::SphOptions options;
   options.spacing = 2.5e-3;          // 33 x 20 particles: a smoke-level resolution
   options.profile_interval = 0.02;   // the default: about 15 profiles over the flow
