@@ -7,15 +7,19 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace runout::app {
 
 inline void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream file(tmp);
-    file << text;
-    if (!file) throw std::runtime_error("cannot write " + tmp.string());
+  std::ofstream file(tmp);
+  file << text;
+  file.close();  // flushed: a write error (a full disk) shows in the stream state only now
+  if (!file) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("cannot write " + tmp.string() + "; " + path.string() + " is unchanged");
   }
   std::filesystem::rename(tmp, path);
 }

@@ -7,8 +7,9 @@
 // delta_d/d_i, h_inf/d_i and the stop time over the members is the part of a single run's
 // numbers that is not resolved by the model: a difference between two runs smaller than it is
 // not a result. The depth-averaged model is deterministic and has no such spread.
-// Printed per rheology: every member, then mean, sample standard deviation, min and max; written
-// to OUT/spread_sph_<rheology>.csv.
+// Printed per rheology: every member, then mean, sample standard deviation, min and max over the
+// members that stopped (a member still moving at the end time has no deposit); written to
+// OUT/spread_sph_<rheology>.csv. The case must leave sph.perturbation_seed at 0.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,6 +35,7 @@ struct Member {
   long seed = 0;
   double runout_ratio = 0.0;   // delta_d / d_i (axisymmetric: delta_r / r_i)
   double height_ratio = 0.0;   // h_inf / d_i
+  bool stopped = false;
   double stop_time = 0.0;      // [s], NaN if not stopped
   double wall_time = 0.0;      // [s]
   long steps = 0;
@@ -70,6 +72,11 @@ int study_spread_command(const CommonOptions& options, long members) {
     throw std::invalid_argument("study spread: --members " + std::to_string(members) + ": expected at least 2");
   }
   const LoadedCase base = load_case(options.case_path, options.overrides);
+  if (base.sph_options.perturbation_seed != 0) {
+    throw std::invalid_argument("study spread: " + options.case_path +
+                                ": key 'sph.perturbation_seed': expected 0 (the study sets the seeds of its "
+                                "members), found " + std::to_string(base.sph_options.perturbation_seed));
+  }
   const fs::path out = options.out_directory.empty() ? fs::path("out") / base.spec.name
                                                      : fs::path(options.out_directory);
   fs::create_directories(out);
@@ -89,6 +96,7 @@ int study_spread_command(const CommonOptions& options, long members) {
       m.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       m.runout_ratio = record.summary.runout / width;
       m.height_ratio = record.summary.final_height / width;
+      m.stopped = record.summary.stopped;
       m.stop_time = record.summary.stop_time ? *record.summary.stop_time : std::nan("");
       m.steps = record.summary.steps;
       rows.push_back(m);
@@ -100,16 +108,21 @@ int study_spread_command(const CommonOptions& options, long members) {
     std::printf("%8s %12s %12s %10s %8s %9s\n", "member", "delta_d/d_i", "h_inf/d_i", "stop[s]", "steps", "wall[s]");
     std::ostringstream csv;
     csv << "member,runout_over_width,final_height_over_width,stop_time_s,steps,wall_time_s\n";
+    // The statistics are of the deposits: a member still moving at the end time (marked *) is
+    // listed but left out of them.
     std::vector<double> runout, height, stop;
     for (const auto& m : rows) {
-      std::printf("%8ld %12.4f %12.4f %10.4f %8ld %9.2f\n", m.seed, m.runout_ratio, m.height_ratio,
-                  m.stop_time, m.steps, m.wall_time);
+      std::printf("%7ld%s %12.4f %12.4f %10.4f %8ld %9.2f\n", m.seed, m.stopped ? " " : "*", m.runout_ratio,
+                  m.height_ratio, m.stop_time, m.steps, m.wall_time);
       csv << m.seed << "," << m.runout_ratio << "," << m.height_ratio << "," << m.stop_time << "," << m.steps
           << "," << m.wall_time << "\n";
+      if (!m.stopped) continue;
       runout.push_back(m.runout_ratio);
       height.push_back(m.height_ratio);
       stop.push_back(m.stop_time);
     }
+    std::printf("statistics over the %zu of %ld members that stopped (* : still moving at the end time)\n",
+                runout.size(), members);
     auto print = [](const char* what, const std::vector<double>& values) {
       const Spread s = spread_of(values);
       std::printf("%-12s mean %.4f  sd %.4f (%.1f %% of the mean)  min %.4f  max %.4f\n", what, s.mean,

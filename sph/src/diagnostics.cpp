@@ -55,10 +55,17 @@ double particle_front(const std::vector<Vec2>& position, double smoothing_length
   x.reserve(position.size());
   for (const Vec2& p : position) x.push_back(p.x);
   std::sort(x.begin(), x.end());
+  // Groups of particles along the bed, split at gaps of more than 2h; the main body is the group
+  // with the most particles (the first of equals), its front the foremost of them.
+  std::size_t best_size = 0, group_first = 0;
   double front = x.front();
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    if (x[i] - front > 2.0 * smoothing_length) break;
-    front = x[i];
+  for (std::size_t i = 1; i <= x.size(); ++i) {
+    if (i < x.size() && x[i] - x[i - 1] <= 2.0 * smoothing_length) continue;
+    if (i - group_first > best_size) {
+      best_size = i - group_first;
+      front = x[i - 1];
+    }
+    group_first = i;
   }
   return front;
 }

@@ -481,10 +481,14 @@ StepStatistics IsphSolver::step(double dt) {
   if (options_.predictor == PredictorKind::semi_implicit && max_viscosity_ > 0.0) {
     start = Clock::now();
     LinearSolveReport viscous;
-    // Initial guess: v^n extrapolated linearly from v^{n-1}, 2 v^n - v^{n-1} (predictor.hpp).
+    // Initial guess: v^n extrapolated linearly over the step from v^{n-1},
+    // v^n + (dt / dt_prev)(v^n - v^{n-1}) (predictor.hpp).
     std::vector<Vec2> guess(velocity_);
-    if (previous_velocity_.size() == nf)
-      for (std::size_t a = 0; a < nf; ++a) guess[a] = 2.0 * velocity_[a] - previous_velocity_[a];
+    if (previous_velocity_.size() == nf && previous_dt_ > 0.0) {
+      const double ratio = dt / previous_dt_;
+      for (std::size_t a = 0; a < nf; ++a)
+        guess[a] = velocity_[a] + ratio * (velocity_[a] - previous_velocity_[a]);
+    }
     if (ng > 0) {
       GhostLayout layout;
       layout.fluid_count = nf;
@@ -518,6 +522,7 @@ StepStatistics IsphSolver::step(double dt) {
   // 6. Positions, eq. (20).
   double max_acceleration = 0.0;
   previous_velocity_ = velocity_;
+  previous_dt_ = dt;
   for (std::size_t a = 0; a < nf; ++a) {
     max_acceleration = std::max(max_acceleration, norm(velocity_new[a] - velocity_[a]) / dt);
     position_[a] = position_[a] + (0.5 * dt) * (velocity_[a] + velocity_new[a]);

@@ -116,7 +116,7 @@ LinearSolveReport ghosted_viscous_step(const std::vector<Vec2>& points,
     if (separate_r) rows_r.add(a, static_cast<int>(a), diagonal + hoop);
     rows_z.add(a, static_cast<int>(a), diagonal);
   }
-  // Initial guess: `initial_guess` (the solver passes v^n) or 0 (predictor.hpp).
+  // Initial guess: `initial_guess` (the solver's extrapolation from v^n, v^{n-1}) or 0 (predictor.hpp).
   if (!separate_r) {
     // One SPD matrix for both components: one two-level CG with two right-hand sides sharing
     // the preconditioner and every sparse product (aggregation_cg.hpp).

@@ -201,14 +201,8 @@ PpeReport solve_pressure_poisson(const PpeInput& in, std::vector<double>& pressu
       guess[r] = 0.0;
       ++report.floating;
     }
-    // Rows of reached particles may still point at a floating particle's column: drop those
-    // couplings (that particle's p is 0, a Dirichlet value).
-    for (std::size_t a = 0; a < n; ++a) {
-      if (unknown[a] < 0 || !reached[a]) continue;
-      rows.filter(static_cast<std::size_t>(unknown[a]), [&](int column) {
-        return column == unknown[a] || reached[particle_of[static_cast<std::size_t>(column)]];
-      });
-    }
+    // A reached row never couples to a floating particle: the search above follows every column
+    // of every reached row.
   }
   const SpMat matrix = rows.compress();
 

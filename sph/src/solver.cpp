@@ -132,7 +132,7 @@ common::RunRecord simulate(const common::CaseSpec& spec, const SphOptions& optio
   double front_threshold = spec.diagnostics.front_thickness;
   if (!(front_threshold > 0.0)) front_threshold = spec.material.mu_i.grain_diameter;
 
-  // The thickness profile of the body connected to the back wall (diagnostics.hpp).
+  // The thickness profile of the main body, grains and clumps ahead of it left out (diagnostics.hpp).
   auto body_profile = [&]() {
     const double cut = particle_front(solver.positions(), solver.kernel().smoothing_length());
     return thickness_profile(solver.positions(), scene.spacing, bin, length, cut);

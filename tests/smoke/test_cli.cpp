@@ -186,8 +186,6 @@ TEST(Smoke, SphRunWritesTheStationVelocityProfile) {
   EXPECT_NE(summary.find("\"profile_station_m\": 0.04"), std::string::npos) << summary;
 }
 
-}  // namespace
-
 TEST(Smoke, SpreadStudyRunsPerturbedMembersAndRefusesTheDepthAveragedModel) {
   const fs::path out = fresh_directory("spread");
   const std::string default_case = (source / "cases/column_collapse/group_a/a0.6.toml").string();
@@ -202,4 +200,8 @@ TEST(Smoke, SpreadStudyRunsPerturbedMembersAndRefusesTheDepthAveragedModel) {
   // The perturbation seed is a checked key; the depth-averaged model has no spread to sample.
   EXPECT_EQ(run("study spread " + default_case + " --model sh --members 2" + coarse).status, 2);
   EXPECT_EQ(run("check " + default_case + " --set sph.perturbation_seed=-1").status, 2);
+  // The study sets the members' seeds itself.
+  EXPECT_EQ(run("study spread " + default_case + " --model sph --members 2 --set sph.perturbation_seed=3" + coarse).status, 2);
 }
+
+}  // namespace

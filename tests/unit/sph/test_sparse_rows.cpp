@@ -9,10 +9,10 @@
 
 using runout::sph::SparseRows;
 
-TEST(SparseRows, SortsColumnsSumsRepeatsAndFilters) {
+TEST(SparseRows, SortsColumnsAndSumsRepeats) {
   // Three rows written out of column order, with a repeated column (as an axis ghost or a mirror
-  // couples into its parent's column), one row cleared and refilled, one filtered.
-  SparseRows rows({4, 3, 2});
+  // couples into its parent's column), one row cleared and refilled.
+  SparseRows rows({4, 3, 1});
   rows.add(0, 2, 1.5);
   rows.add(0, 0, 4.0);
   rows.add(0, 2, 0.25);  // summed with the first (0, 2): 1.75
@@ -21,10 +21,8 @@ TEST(SparseRows, SortsColumnsSumsRepeatsAndFilters) {
   rows.clear(1);
   rows.add(1, 0, -2.0);
   rows.add(1, 1, 5.0);
-  rows.add(2, 0, 7.0);
   rows.add(2, 2, 3.0);
-  rows.filter(2, [](int column) { return column != 0; });
-  EXPECT_EQ(rows.size(2), 1u);
+  EXPECT_EQ(rows.size(1), 2u);
   const runout::sph::RowMajorSparse matrix = rows.compress();
   Eigen::Matrix3d expected;
   expected << 4.0, -1.0, 1.75,

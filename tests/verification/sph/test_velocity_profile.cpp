@@ -25,7 +25,6 @@ namespace rh = runout::common::rheology;
 
 namespace {
 
-
 // Kendall's tau between height and speed, speed differences below `tolerance` counted as ties:
 // +1 for a speed that increases upward, 0 for no trend. The tolerance is the static/flowing speed
 // threshold: differences smaller than what tells rest from flow are noise (the plug region's

@@ -7,9 +7,11 @@
 // Thickness profile: bins of width `bin` along the bed from s = 0; in each bin the highest
 // particle centre plus dx/2 (the particle's own extent), 0 for an empty bin. The paper's
 // particle-based front (§3.1: "the position of the particle that travels the shortest distance
-// within this [single] layer") is ambiguous; particle_front is the foremost particle of the body
-// connected to the back wall, a gap of more than 2h along the bed cutting off grains and clumps
-// that left the body. The front and the deposit of a run (solver.cpp) are those of that body:
+// within this [single] layer") is ambiguous; particle_front is the foremost particle of the main
+// body: the particles split into groups at gaps of more than 2h along the bed, and the main body
+// is the group with the most particles (not the one at the back wall: on a slope steeper than the
+// friction angle a residue held by the no-slip wall stays behind while the mass slides away).
+// Grains and clumps ahead of it are left out of the front and the deposit of a run (solver.cpp):
 // thickness_profile with `cut` = particle_front, then common::front_position. Without the cut, a
 // clump of two or three detached particles stacked ahead of the deposit is a "layer" at least
 // d_s thick (measured, Group A a = 0.6, dx = d_s = 1 mm: one run of an ensemble put the front

@@ -95,7 +95,12 @@ class IsphSolver {
   const std::vector<char>& free_surface() const { return free_surface_; }
   const std::vector<double>& density() const { return density_; }
   const std::vector<double>& viscosity() const { return viscosity_; }
-  std::vector<Vec2>& mutable_velocities() { return velocity_; }
+  // Velocities to set (an initial state): the next viscous solve then starts from v, not from the
+  // extrapolation over the previous step.
+  std::vector<Vec2>& mutable_velocities() {
+    previous_velocity_.clear();
+    return velocity_;
+  }
   double time() const { return time_; }
   long steps() const { return steps_; }
   double reference_density() const { return reference_density_; }
@@ -128,6 +133,7 @@ class IsphSolver {
   PpeSourceKind source_;
   std::vector<Vec2> position_, velocity_;
   std::vector<Vec2> previous_velocity_;  // v^{n-1}, for the viscous solve's initial guess
+  double previous_dt_ = 0.0;             // dt of the step that produced v^n [s]
   std::vector<double> pressure_, density_, viscosity_;
   std::vector<char> free_surface_;
   std::vector<double> ring_mass_, wall_ring_mass_;  // axisymmetric only [kg/rad]

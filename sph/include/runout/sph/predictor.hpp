@@ -13,11 +13,12 @@
 //   F_ab = x_ab . grad_a W_ab,   solve (I - dt L_eta) v^{n+1} = v^dagger for both components in
 // one two-level aggregation CG (aggregation_cg.hpp; the matrix is symmetric for equal masses and
 // SPD); wall dummies have v = 0 and eta_b = eta_a. Initial guess: the solver passes
-// 2 v^n - v^{n-1}, extrapolated from the previous steps' solutions, which are already shaped by
+// v^n + (dt/dt_prev)(v^n - v^{n-1}), extrapolated from the previous steps' solutions, shaped by
 // the viscous operator (near-rigid where eta is capped). Not v^dagger, whose residual
 // -dt L_eta v^dagger is large in those stiff regions, and which needed more iterations than a zero
 // guess (numerics.md §1.5). Measured, Group A a = 0.6, dx = 1 mm, first 0.06 s (324 steps):
-// 26551 iterations from zero, 20840 from v^n, 16858 from 2 v^n - v^{n-1}.
+// 26551 iterations from zero, 20840 from v^n, 16858 from 2 v^n - v^{n-1} (all with
+// free_surface_max_compression = 0); 16758 from the dt-scaled form with the default 0.03.
 // The Morris form drops div(eta grad v^T), non-zero where eta varies (documented limitation).
 
 #include <cstddef>

@@ -31,19 +31,6 @@ class SparseRows {
   std::size_t size(std::size_t row) const { return count_[row]; }
   int column(std::size_t row, std::size_t k) const { return column_[begin_[row] + k]; }
   double value(std::size_t row, std::size_t k) const { return value_[begin_[row] + k]; }
-  // Removes the entries of `row` for which keep(column) is false.
-  template <class Keep>
-  void filter(std::size_t row, Keep keep) {
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < count_[row]; ++k) {
-      const std::size_t from = begin_[row] + k;
-      if (!keep(column_[from])) continue;
-      column_[begin_[row] + kept] = column_[from];
-      value_[begin_[row] + kept] = value_[from];
-      ++kept;
-    }
-    count_[row] = kept;
-  }
 
   // The square matrix of the rows (its size the number of rows); sorts the slots in place.
   RowMajorSparse compress();
