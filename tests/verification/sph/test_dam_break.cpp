@@ -40,13 +40,7 @@ TEST(DamBreak, WaterFrontSpeedBetweenMartinMoyceAndRitter) {
   Scene scene = scenes::water_column_scene(width, height, dx, bed_length, false, 1.5 * height, 0.1);
   scene.y_max = 2.0;
 
-  SphOptions options;
-  options.spacing = dx;
-  options.ppe_source = PpeSourceKind::mixed;
-  options.pressure_gradient = PressureGradientKind::mirrored_difference;
-  options.shifting = true;
-  options.free_surface_max_compression = 1e-9;
-  options.cfl = 0.25;
+  const SphOptions options = scenes::water_options(dx);
   IsphSolver solver(scene, scenes::water(0.0), rh::RheologyKind::newtonian, options);
   solver.set_hydrostatic_pressure();
 
@@ -100,14 +94,8 @@ TEST(DamBreak, ClosedTankToOneSecondFrontArrivesBetweenRitterAndMartinMoyce) {
   // Closed tank: end wall at 4 m, walls 2 H high (the run-up).
   const Scene scene = scenes::water_column_scene(width, height, dx, tank, true, 2.0 * height, 0.2);
 
-  SphOptions options;
-  options.spacing = dx;
-  options.ppe_source = PpeSourceKind::mixed;
-  options.pressure_gradient = PressureGradientKind::mirrored_difference;
-  options.shifting = true;
-  options.free_surface_max_compression = 1e-9;
+  SphOptions options = scenes::water_options(dx);
   options.free_surface_min_density_ratio = 0.8;
-  options.cfl = 0.25;
   options.ppe_rtol = 1e-4;
   IsphSolver solver(scene, scenes::water(0.0), rh::RheologyKind::newtonian, options);
   solver.set_hydrostatic_pressure();

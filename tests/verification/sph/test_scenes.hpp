@@ -8,6 +8,7 @@
 #include "runout/common/case_spec.hpp"
 #include "runout/common/rheology/material.hpp"
 #include "runout/common/run_record.hpp"
+#include "runout/sph/options.hpp"
 #include "runout/sph/scene.hpp"
 
 namespace runout::sph::scenes {
@@ -64,6 +65,20 @@ inline Scene box_scene(double width, double depth, double dx, double density, in
   scene.y_min = -layers * dx;
   scene.y_max = 10.0 * depth;
   return scene;
+}
+
+// The ISPH options of the water runs (as cases/tutorials/t02_water_dam_break): mixed PPE source,
+// the mirrored difference pressure gradient, shifting, every compressed particle kept interior,
+// cfl 0.25 (options.hpp documents each choice).
+inline SphOptions water_options(double dx) {
+  SphOptions options;
+  options.spacing = dx;
+  options.ppe_source = PpeSourceKind::mixed;
+  options.pressure_gradient = PressureGradientKind::mirrored_difference;
+  options.shifting = true;
+  options.free_surface_max_compression = 1e-9;
+  options.cfl = 0.25;
+  return options;
 }
 
 // Water column [0, width] x [0, height] against a back wall at x = 0, on a bed to x = length,
