@@ -28,6 +28,11 @@ while [ $# -gt 0 ]; do
   esac
 done
 mkdir -p "$work"
+# The peers: Debian's PySPH (and SciPy, which its examples import), installed if missing.
+if [ $pysph = 1 ]; then
+  bash "$root/scripts/install_packages.sh" python3-pysph python3-scipy ||
+    { echo "pysph_dam_break: could not install python3-pysph python3-scipy" >&2; exit 2; }
+fi
 case_file="$root/cases/tutorials/t06_water_dam_break/t06_water_dam_break.toml"
 dx=0.0225
 py=/usr/bin/python3

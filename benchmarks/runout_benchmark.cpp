@@ -1,4 +1,6 @@
 // runout_benchmark sh|sph|all [--threads 1,2] [--case FILE] [--cases DIR]
+// runout_benchmark sph --under-load [--spacing M] [--fixed-team]   (under_load.cpp)
+// runout_benchmark sph --scaling                                   (size_scaling.cpp)
 // (also as `runout benchmark ...`, which runs this program)
 //
 // Speed figures (never asserted in tests; the issue targets are printed next to them):
@@ -28,6 +30,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "benchmark_parts.hpp"
+#include "benchmark_support.hpp"
 #include "case_loading.hpp"
 #include "model_runner.hpp"
 #include "runout/common/rheology/material.hpp"
@@ -38,18 +42,6 @@ namespace fs = std::filesystem;
 using common::rheology::RheologyKind;
 
 namespace {
-
-common::RunRecord timed_run(Model model, RheologyKind rheology, const std::string& path,
-                            const std::vector<std::string>& overrides) {
-  const LoadedCase loaded = load_case(path, overrides);
-  common::RunControl control{nullptr, true};
-  return run_model(model, rheology, loaded, control);
-}
-
-void print_counters(const common::RunSummary& summary) {
-  for (const auto& [name, value] : summary.counters)
-    std::printf("    %-36s %.6g\n", name.c_str(), value);
-}
 
 std::vector<std::string> group_cases(const fs::path& directory,
                                      const std::vector<std::string>& groups) {
@@ -102,11 +94,6 @@ void benchmark_sh(const fs::path& cases, const std::string& headline) {
     }
   }
   std::printf("  Groups A, C, D: %d runs, total wall %.3f s (target < 5 s)\n", runs, total);
-}
-
-double counter(const common::RunSummary& summary, const std::string& name) {
-  const auto it = summary.counters.find(name);
-  return it == summary.counters.end() ? 0.0 : it->second;
 }
 
 double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
@@ -211,6 +198,8 @@ int main(int argc, char** argv) {
   std::string cases_directory = std::string(RUNOUT_SOURCE_DIR) + "/cases/column_collapse";
   std::string headline;
   std::vector<int> threads;
+  bool under_load = false, scaling = false, fixed_team = false;
+  double spacing = 0.001;
   app.add_option("which", which, "sh | sph | all")
       ->check(CLI::IsMember({"sh", "sph", "all"}))
       ->capture_default_str();
@@ -222,6 +211,15 @@ int main(int argc, char** argv) {
                  "case file of the headline run (default: CASES/group_a/a2.0.toml for sh, "
                  "CASES/group_a/a0.6.toml for sph)")
       ->check(CLI::ExistingFile);
+  app.add_flag("--under-load", under_load,
+               "sph: only the headline run alone and beside a busy process (the default team)");
+  app.add_flag("--fixed-team", fixed_team,
+               "--under-load: also with the team fixed at OMP_NUM_THREADS beside the busy process");
+  app.add_option("--spacing", spacing, "--under-load: dx of the headline run [m]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--scaling", scaling,
+               "sph: only the cost and memory per particle at dx = 1, 0.5, 0.25, 0.125 mm");
   app.add_option("--cases", cases_directory, "CASES: the directory of the Group case files")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
@@ -229,6 +227,15 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     const std::filesystem::path cases(cases_directory);
     if (which == "sh" || which == "all") runout::app::benchmark_sh(cases, headline);
+    const std::string shallow =
+        headline.empty() ? (cases / "group_a" / "a0.6.toml").string() : headline;
+    if (under_load || scaling) {
+      if (!threads.empty()) omp_set_num_threads(threads.front());
+      if (under_load)
+        runout::app::benchmark_under_load(shallow, spacing, omp_get_max_threads(), fixed_team);
+      if (scaling) runout::app::benchmark_size_scaling(shallow);
+      return 0;
+    }
     if (which == "sph" || which == "all") {
       runout::app::benchmark_sph(cases, headline, threads);
       runout::app::benchmark_axisymmetric_cost(

@@ -9,15 +9,6 @@ packages=(cmake g++ make libeigen3-dev libsundials-dev libgsl-dev libhdf5-dev hd
           python3-h5py                             # the tutorials' figures read run.h5 and snapshots
           clang libclang-rt-14-dev xxd             # tests/fuzz: libFuzzer, its runtime; printing inputs
           clang-format-14)                         # ctest Format: the sources follow .clang-format
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}" >&2
-  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+bash scripts/install_packages.sh "${packages[@]}"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)"

@@ -24,6 +24,7 @@ struct CommonOptions {
   std::string resume_directory;       // --resume DIR: continue the interrupted run of DIR
   double checkpoint_interval = 60.0;  // --checkpoint-interval [s of wall time]; 0: only on a signal
   bool print_case = false;            // --print-case: the effective case on stdout
+  int threads = 0;  // --threads: OpenMP team; 0 sized to the free cores (thread_budget.hpp)
 };
 
 int run_command(const CommonOptions& options);

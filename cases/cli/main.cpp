@@ -117,6 +117,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run->add_flag("--print-case", options.print_case,
                 "print the effective case (every default filled in) on stdout");
+  run->add_option("--threads", options.threads,
+                  "OpenMP threads; 0: as many as the cores that other processes leave free, "
+                  "re-chosen every 0.5 s (at most OMP_NUM_THREADS or the cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   run->footer(exit_statuses);
 
   auto* check = app.add_subcommand("check", "validate a case file without running it");

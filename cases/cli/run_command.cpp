@@ -8,11 +8,13 @@
 //    --checkpoint-interval seconds of wall time and on SIGINT/SIGTERM (then exit status 5)
 // 5. Print the cross-model runout table, write deposits.csv and summary.json, and swap the whole
 //    set into DIR, only if every run finished (a failed run: exit 3, DIR unchanged).
+#include <omp.h>
 #include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "atomic_text.hpp"
@@ -27,6 +29,7 @@
 #include "runout/common/profile_resampling.hpp"
 #include "runout/common/rheology/mu_i.hpp"
 #include "runout/common/run_output.hpp"
+#include "runout/common/thread_budget.hpp"
 #include "runout_table.hpp"
 #include "stop_signals.hpp"
 #include "wellposedness_report.hpp"
@@ -121,6 +124,7 @@ double test_step_delay() {
 int run_command(const CommonOptions& options) {
   // 1. Read the case and overrides.
   LoadedCase loaded = load_case(options.case_path, options.overrides);
+  const int most_threads = omp_get_max_threads();  // OMP_NUM_THREADS or the cores, before any run
   const auto models = parse_models(options.model);
   const auto rheologies = parse_rheologies(options.rheology);
   for (const auto model : models) {
@@ -211,6 +215,10 @@ int run_command(const CommonOptions& options) {
           {
             common::RunOutput output(set.run_directory(name).string(), metadata);
             common::RunControl control{&output, options.quiet, &checkpoint};
+            // --threads 0: the team follows the cores that other processes leave free.
+            std::optional<common::ThreadBudget> threads;
+            if (options.threads > 0) omp_set_num_threads(options.threads);
+            else control.threads = &threads.emplace(most_threads);
             record = run_model(model, rheology, loaded, control);
             record.summary.case_name = loaded.spec.name;
             output.write_record(record);

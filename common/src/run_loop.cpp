@@ -12,6 +12,7 @@
 
 #include "runout/common/output/write_error.hpp"
 #include "runout/common/progress.hpp"
+#include "runout/common/thread_budget.hpp"
 
 namespace runout::common {
 
@@ -98,6 +99,7 @@ void Loop::start() {
 
 // One step landing on the next output or the end time, then everything the loop does after it.
 void Loop::step() {
+  if (control_.threads != nullptr) control_.threads->update();
   const double goal = target();
   const double dt = landing_step(traits_.landing, model_.time(), model_.stable_step(), goal);
   model_.advance(dt);
@@ -311,6 +313,11 @@ void Loop::fill_summary(double reached) {
       std::abs(record.time_series.back().mass / record.time_series.front().mass - 1.0);
   summary.end_time = state_.end == RunEnd::at_rest ? spec_.run.end_time : reached;
   summary.wall_time = wall_time();
+  if (const ThreadBudget* threads = control_.threads) {
+    summary.counters["threads_most"] = threads->most();
+    summary.counters["threads_mean"] = threads->mean_team();
+    summary.counters["thread_team_changes"] = static_cast<double>(threads->changes());
+  }
 }
 
 }  // namespace

@@ -197,6 +197,26 @@ TEST(Smoke, SphRunWritesTheStationVelocityProfile) {
   EXPECT_NE(summary.find("\"profile_station_m\": 0.04"), std::string::npos) << summary;
 }
 
+// The OpenMP team of a default run follows the free cores (thread_budget.hpp) and the summary
+// says so; --threads N fixes it and leaves no such counters; a negative count is refused.
+TEST(Smoke, RunSizesItsThreadTeamUnlessTold) {
+  const std::string default_case = (source / "cases/column_collapse/group_a/a0.6.toml").string();
+  const std::string quick =
+      " --model sph --rheology coulomb --quiet --set sph.spacing_m=0.004"
+      " --set run.end_time_s=0.005 --set run.write_fields=false --out ";
+  const fs::path adaptive = fresh_directory("threads_adaptive");
+  const Result budget = run("run " + default_case + quick + adaptive.string());
+  ASSERT_EQ(budget.status, 0) << budget.output;
+  EXPECT_NE(read_file(adaptive / "summary.json").find("\"threads_most\""), std::string::npos);
+  const fs::path fixed = fresh_directory("threads_fixed");
+  const Result one = run("run " + default_case + quick + fixed.string() + " --threads 1");
+  ASSERT_EQ(one.status, 0) << one.output;
+  EXPECT_EQ(read_file(fixed / "summary.json").find("\"threads_most\""), std::string::npos);
+  const Result refused = run("run " + default_case + " --threads -1");
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--threads"), std::string::npos) << refused.output;
+}
+
 TEST(Smoke, SpreadStudyRunsPerturbedMembersAndRefusesTheDepthAveragedModel) {
   const fs::path out = fresh_directory("spread");
   const std::string default_case = (source / "cases/column_collapse/group_a/a0.6.toml").string();

@@ -9,6 +9,7 @@
 namespace runout::common {
 
 class RunOutput;
+class ThreadBudget;
 
 // Checkpoints of the run loop (run_loop.hpp, checkpoint.hpp; doc/tooling.md §12): where, how
 // often, and the stop request that SIGINT/SIGTERM raise.
@@ -25,6 +26,9 @@ struct RunControl {
   RunOutput* output = nullptr;                    // nullptr: compute the record only, write nothing
   bool quiet = true;                              // no progress on stderr
   const CheckpointControl* checkpoint = nullptr;  // nullptr: no checkpoints
+  // nullptr: the OpenMP team stays as set; otherwise re-sized between steps to the free cores
+  // (thread_budget.hpp), and the summary's counters say how (threads_*).
+  ThreadBudget* threads = nullptr;
 };
 
 // A run stopped on request (SIGINT/SIGTERM) after writing its checkpoint: the message says where
