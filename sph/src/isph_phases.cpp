@@ -31,9 +31,17 @@ double RheologyPhase::run(const StepContext& context, const PointCloud& cloud,
   if (context.options.predictor.stress_gradient == StressGradientKind::khayyer)
     correction = kernel_correction(cloud.position, cloud.neighbours, nf, nr, volume, kernel);
   else correction.clear();
-  rate = strain_rate(cloud.position, cloud.velocity, cloud.neighbours, nf, nr, volume, kernel,
-                     correction);
-  if (axisymmetric) hoop_rate_ = hoop_strain_rate(state.position, state.velocity);
+  // The strain rate feeds the viscosity of a granular law and the explicit predictor's stress; a
+  // Newtonian run with the implicit viscous step needs neither (its eta is a constant).
+  const bool explicit_stress = context.options.predictor.scheme == PredictorKind::explicit_stress;
+  if (adapter.uses_shear_rate() || explicit_stress) {
+    rate = strain_rate(cloud.position, cloud.velocity, cloud.neighbours, nf, nr, volume, kernel,
+                       correction);
+    if (axisymmetric) hoop_rate_ = hoop_strain_rate(state.position, state.velocity);
+  } else {
+    rate.assign(nf, Tensor2{});
+    if (axisymmetric) hoop_rate_.assign(nf, 0.0);
+  }
   // Pressure handed to the rheology: a free-surface particle carries p = 0 at its centre in the
   // PPE, but its centre lies half a spacing below the surface it represents, so its confining
   // pressure is rho_0 |g| dx/2; with P = 0 the surface layer and thin fronts would be frictionless.

@@ -31,6 +31,8 @@ class RheologyAdapter {
   double viscosity(double shear_rate, double pressure) const;
   // True when mu depends on I: then every viscosity() call evaluates one inertial number.
   bool rate_dependent() const { return rate_dependent_; }
+  // False for the Newtonian law, whose viscosity does not depend on the strain rate.
+  bool uses_shear_rate() const { return kind_ != common::rheology::RheologyKind::newtonian; }
   double viscosity_cap() const { return viscosity_cap_; }
 
  private:
