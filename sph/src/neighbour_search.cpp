@@ -25,6 +25,8 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
   list.offsets.assign(target_count + 1, 0);
   list.indices.clear();
   if (points.empty() || target_count == 0) return;
+  if (points.size() >= (std::size_t{1} << 32))
+    throw std::runtime_error("neighbour search: more than 2^32 points");
 
   double xmin = std::numeric_limits<double>::max(), ymin = xmin;
   double xmax = -xmin, ymax = -xmin;
@@ -62,7 +64,7 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
   for (std::size_t c = 0; c < cell_count; ++c) cell_start[c + 1] += cell_start[c];
   // The points' indices and coordinates in cell order: a target's candidates are then read from
   // nine contiguous runs of memory.
-  std::vector<std::size_t>& sorted = sorted_;
+  std::vector<std::uint32_t>& sorted = sorted_;
   std::vector<Vec2>& sorted_position = sorted_position_;
   sorted.resize(points.size());
   sorted_position.resize(points.size());
@@ -71,28 +73,30 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
     fill.assign(cell_start.begin(), cell_start.end() - 1);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const std::size_t k = fill[point_cell[i]]++;
-      sorted[k] = i;
+      sorted[k] = static_cast<std::uint32_t>(i);
       sorted_position[k] = points[i];
     }
   }
 
   const double radius2 = radius * radius;
-  auto gather = [&](std::size_t target, std::vector<std::size_t>& out) {
+  auto gather = [&](std::size_t target, std::vector<std::uint32_t>& out) {
     out.clear();
     const Vec2 p = points[target];
     long cx, cy;
     cell_of(p, cx, cy);
-    for (long jy = std::max(0L, cy - 1); jy <= std::min(ny - 1, cy + 1); ++jy)
-      for (long jx = std::max(0L, cx - 1); jx <= std::min(nx - 1, cx + 1); ++jx) {
-        const std::size_t c = static_cast<std::size_t>(jy * nx + jx);
-        for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-          const Vec2 d = p - sorted_position[k];
-          if (d.x * d.x + d.y * d.y < radius2 && sorted[k] != target) out.push_back(sorted[k]);
-        }
+    // The cells (cx-1 .. cx+1, jy) of one row are consecutive, so are their points.
+    const long row_first = std::max(0L, cx - 1), row_last = std::min(nx - 1, cx + 1);
+    for (long jy = std::max(0L, cy - 1); jy <= std::min(ny - 1, cy + 1); ++jy) {
+      const std::size_t first = cell_start[static_cast<std::size_t>(jy * nx + row_first)];
+      const std::size_t last = cell_start[static_cast<std::size_t>(jy * nx + row_last + 1)];
+      for (std::size_t k = first; k < last; ++k) {
+        const Vec2 d = p - sorted_position[k];
+        if (d.x * d.x + d.y * d.y < radius2 && sorted[k] != target) out.push_back(sorted[k]);
       }
+    }
     // Ascending index. Insertion sort: the nine runs are each ascending already.
     for (std::size_t i = 1; i < out.size(); ++i) {
-      const std::size_t value = out[i];
+      const std::uint32_t value = out[i];
       std::size_t j = i;
       for (; j > 0 && out[j - 1] > value; --j) out[j] = out[j - 1];
       out[j] = value;
@@ -103,15 +107,15 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
   // buffer (counts per target), then, once all offsets are known, copies its block into place.
   // The list is the same for any number of threads (ascending index within each target).
   const long n = static_cast<long>(target_count);
-  std::vector<std::vector<std::size_t>>& blocks = blocks_;
+  std::vector<std::vector<std::uint32_t>>& blocks = blocks_;
 #pragma omp parallel
   {
 #pragma omp single
     blocks.resize(static_cast<std::size_t>(omp_get_num_threads()));
-    std::vector<std::size_t>& block = blocks[static_cast<std::size_t>(omp_get_thread_num())];
+    std::vector<std::uint32_t>& block = blocks[static_cast<std::size_t>(omp_get_thread_num())];
     block.clear();
     block.reserve(static_cast<std::size_t>(n / omp_get_num_threads() + 1) * 32);
-    std::vector<std::size_t> buffer;
+    std::vector<std::uint32_t> buffer;
     long block_first = -1;
 #pragma omp for schedule(static)
     for (long t = 0; t < n; ++t) {

@@ -6,6 +6,7 @@
 // results do not depend on the number of OpenMP threads.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "runout/sph/vec2.hpp"
@@ -17,7 +18,9 @@ struct NeighbourList {
   // indices[offsets[t - first_target] .. offsets[t - first_target + 1]), the target itself excluded.
   std::size_t first_target = 0;
   std::vector<std::size_t> offsets;
-  std::vector<std::size_t> indices;
+  // 32-bit point indices: half the memory traffic of every sum over neighbours (a cloud has
+  // fewer than 2^32 points: NeighbourSearch::find refuses more).
+  std::vector<std::uint32_t> indices;
 
   std::size_t begin(std::size_t target) const { return offsets[target - first_target]; }
   std::size_t end(std::size_t target) const { return offsets[target - first_target + 1]; }
@@ -35,9 +38,10 @@ class NeighbourSearch {
             double radius, NeighbourList& list);
 
  private:
-  std::vector<std::size_t> cell_start_, point_cell_, sorted_, fill_;
+  std::vector<std::size_t> cell_start_, point_cell_, fill_;
+  std::vector<std::uint32_t> sorted_;
   std::vector<Vec2> sorted_position_;
-  std::vector<std::vector<std::size_t>> blocks_;
+  std::vector<std::vector<std::uint32_t>> blocks_;
 };
 
 // NeighbourSearch::find into a new list.
