@@ -136,7 +136,9 @@ PpeReport ProjectionPhase::run(const StepContext& context, const PointCloud& clo
     velocity_divergence(context, cloud, surface, predictor);
   PpeParameters parameters;
   parameters.source = context.source;
-  parameters.relaxation = options.ppe.mixed_relaxation;
+  parameters.relaxation =
+      mixed_relaxation_fraction(options.ppe.mixed_relaxation_rate, context.courant_speed, dt,
+                                context.kernel.smoothing_length());
   parameters.reference_density = context.reference_density;
   parameters.gravity = context.scene.gravity;
   parameters.hydrostatic_mirrors = hydrostatic;

@@ -85,11 +85,15 @@ void IsphSolver::set_hydrostatic_pressure() {
   }
 }
 
-double IsphSolver::stable_time_step(std::string* limit) const {
-  const double h = kernel_.smoothing_length();
+double IsphSolver::courant_speed() const {
   double speed = std::sqrt(norm(scene_.gravity) * scene_.height_scale);
   for (const Vec2& v : velocity_) speed = std::max(speed, norm(v));
-  double dt = options_.time_step.cfl * h / speed;
+  return speed;
+}
+
+double IsphSolver::stable_time_step(std::string* limit) const {
+  const double h = kernel_.smoothing_length();
+  double dt = options_.time_step.cfl * h / courant_speed();
   std::string active = "cfl";
   const double acceleration = std::max(max_acceleration_, 1e-12);
   const double dt_force = options_.time_step.force_factor * std::sqrt(h / acceleration);
@@ -175,7 +179,9 @@ void IsphSolver::check_viscous(const LinearSolveReport& report) const {
 StepStatistics IsphSolver::step(double dt) {
   StepStatistics stats;
   const double radius = kernel_.support_radius();
-  const StepContext context{scene_, options_, kernel_, metric_, reference_density_, source_, dt};
+  const double speed = courant_speed();  // U [m/s]: the mixed source relaxes at U / h
+  const StepContext context{scene_,  options_, kernel_, metric_, reference_density_,
+                            source_, dt,       speed};
   const ParticleState state{position_, velocity_, pressure_, density_, viscosity_, free_surface_};
 
   // 1. At x^n: the cloud, rho^n, D^n, eta^n.

@@ -58,7 +58,7 @@ constexpr MovedKey moved_keys[] = {
     {"ppe_rtol", "sph.ppe.rtol"},
     {"ppe_max_iterations", "sph.ppe.max_iterations"},
     {"ppe_source", "sph.ppe.source"},
-    {"ppe_mixed_relaxation", "sph.ppe.mixed_relaxation"},
+    {"ppe_mixed_relaxation", "sph.ppe.mixed_relaxation_rate"},
     {"wall_neumann", "sph.ppe.wall_neumann"},
     {"pressure_gradient", "sph.ppe.pressure_gradient"},
     {"ppe_own_mirror_offset", "sph.ppe.own_mirror_offset"},
@@ -127,8 +127,14 @@ SphOptions::Ppe read_ppe(common::CaseDocument& document) {
        {"mixed", PpeSourceKind::mixed},
        {"compression_only", PpeSourceKind::compression_only},
        {"divergence_free", PpeSourceKind::divergence_free}});
-  o.mixed_relaxation =
-      s.number("mixed_relaxation", o.mixed_relaxation, Range{0.0, 1.0, false, true}, "-");
+  // A fraction per step until doc/decisions/0030: its value would mean something else now.
+  if (s.has_value("mixed_relaxation"))
+    s.fail("mixed_relaxation",
+           "the key sph.ppe.mixed_relaxation_rate (relaxations per crossing time h/U, "
+           "doc/decisions/0030-mixed-relaxation-per-unit-time.md)",
+           "the fraction per step of the old source");
+  o.mixed_relaxation_rate =
+      s.number("mixed_relaxation_rate", o.mixed_relaxation_rate, Range::positive(), "-");
   o.wall_neumann = s.choice("wall_neumann", "hydrostatic", {"hydrostatic", "zero"}) == "zero"
                        ? WallNeumannKind::zero
                        : WallNeumannKind::hydrostatic;

@@ -108,6 +108,10 @@ void wall_gravity_compression(const PointCloud& cloud, const Metric& metric, Vec
   }
 }
 
+double mixed_relaxation_fraction(double rate, double speed, double dt, double smoothing_length) {
+  return std::min(1.0, rate * speed * dt / smoothing_length);
+}
+
 namespace {
 
 // The unknowns of the PPE: one per particle off the free surface (-1: p = 0).

@@ -53,6 +53,24 @@ TEST(SphOptions, DottedOverridesReachTheSubTables) {
   document.reject_unknown_keys();
 }
 
+// The mixed source's fraction per step became a rate (doc/decisions/0030): the old key, whose
+// value would now mean something else, is refused with the new one in the message.
+TEST(SphOptions, TheMixedRelaxationIsARate) {
+  auto document = CaseDocument::from_string(
+      "[sph]\nspacing_m = 1e-3\n[sph.ppe]\nmixed_relaxation = 0.1\n", "old.toml");
+  try {
+    read_options(document);
+    ADD_FAILURE() << "mixed_relaxation was accepted";
+  } catch (const CaseError& error) {
+    EXPECT_NE(std::string(error.what()).find("sph.ppe.mixed_relaxation_rate"), std::string::npos)
+        << error.what();
+  }
+  auto rate = CaseDocument::from_string("[sph]\nspacing_m = 1e-3\n", "set.toml");
+  EXPECT_DOUBLE_EQ(read_options(rate).ppe.mixed_relaxation_rate, 1.0);
+  rate.apply_override("sph.ppe.mixed_relaxation_rate=0.5");
+  EXPECT_DOUBLE_EQ(read_options(rate).ppe.mixed_relaxation_rate, 0.5);
+}
+
 TEST(SphOptions, RejectsADensityRatioOfOne) {
   auto document = CaseDocument::from_string(
       "[sph]\nspacing_m = 0.0225\n[sph.free_surface]\nmin_density_ratio = 0.8\n", "tank.toml");

@@ -35,6 +35,7 @@ struct StepContext {
   double reference_density;  // rho_0 [kg/m^3]
   PpeSourceKind source;      // resolved_source() of the run
   double dt;                 // [s]
+  double courant_speed;      // U [m/s] of the time-step rule at x^n (IsphSolver::courant_speed)
 };
 
 // The state of the particles at x^n that the phases read and update (IsphSolver's members).

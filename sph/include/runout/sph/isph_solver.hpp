@@ -106,6 +106,9 @@ class IsphSolver {
 
   // The step size allowed by the rules above, and which limit set it ("cfl", "force", "viscous", "cap").
   double stable_time_step(std::string* limit = nullptr) const;
+  // U [m/s] of the CFL rule dt = cfl h / U: the fastest particle's speed, at least sqrt(g H)
+  // (H: Scene::height_scale). The mixed source's relaxation rate is U / h too.
+  double courant_speed() const;
   // Advances by dt. Throws common::SimulationError on NaN, a failed linear solve or a particle
   // leaving the domain (message: particle index, position, quantity, time, step).
   StepStatistics step(double dt);

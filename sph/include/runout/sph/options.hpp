@@ -81,7 +81,10 @@ struct SphOptions {
     long max_iterations =
         20000;  // Krylov iteration cap of the PPE and the viscous step (max_iterations)
     PpeSourceKind source = PpeSourceKind::automatic;  // (source)
-    double mixed_relaxation = 0.1;  // alpha of the mixed source, (0, 1] (mixed_relaxation)
+    // The mixed source relaxes the density error at the rate mixed_relaxation_rate U / h [1/s]
+    // (U: the speed of the time-step rule; mixed_relaxation_fraction(), pressure_projection.hpp;
+    // doc/decisions/0030-mixed-relaxation-per-unit-time.md) (mixed_relaxation_rate)
+    double mixed_relaxation_rate = 1.0;
     WallNeumannKind wall_neumann = WallNeumannKind::hydrostatic;  // (wall_neumann)
     PressureGradientKind pressure_gradient =
         PressureGradientKind::symmetric;  // (pressure_gradient)

@@ -83,7 +83,7 @@ struct PpeParameters {
   // (min(0, rho_0 - rho*): only compression drives the pressure), divergence_free (above); never
   // automatic (resolved_source(), isph_solver.hpp).
   PpeSourceKind source = PpeSourceKind::density_invariant;
-  double relaxation = 1.0;         // alpha of the mixed source
+  double relaxation = 1.0;         // alpha of the mixed source (mixed_relaxation_fraction())
   double reference_density = 0.0;  // rho_0
   Vec2 gravity{};
   // Mirrors carry p_b + rho_0 g.(x_mirror - x_b) (hydrostatic extension, dp/dn = rho_0 g.n) instead
@@ -113,6 +113,15 @@ struct PpeParameters {
 // hydrostatic Neumann condition with the own-mirror offset carries this flux.
 void wall_gravity_compression(const PointCloud& cloud, const Metric& metric, Vec2 displacement,
                               const CubicSplineKernel& kernel, std::vector<double>& compression);
+
+// The fraction alpha of the accumulated density error that the mixed source removes in a step of
+// dt [s]: min(1, rate U dt / h), the step's Courant number times `rate`, with U [m/s] the speed of
+// the time-step rule and h [m] the smoothing length. The error then relaxes at rate U / h per
+// unit time, over the time the fastest material crosses a smoothing length, whatever the step;
+// a fixed fraction per step relaxed it at alpha / dt, ever faster as the step shrinks, and the
+// kernel-sum deficit of a thin front, so relaxed, resisted its spreading
+// (doc/decisions/0030-mixed-relaxation-per-unit-time.md).
+double mixed_relaxation_fraction(double rate, double speed, double dt, double smoothing_length);
 
 // Solves eq. (18) on `cloud` (particles, ghosts, dummies, mirrors; the particles' neighbours):
 // the mirrors couple into their parent's column, the dummies are not in the PPE. Planar: the
