@@ -88,6 +88,42 @@ void multiply(const RowMajorSparse& matrix, const Eigen::MatrixXd& x, Eigen::Mat
   }
 }
 
+// Adds the entries of A_c = P^T A P, shifted by `offset` in rows and columns, to `entries`:
+// (A_c)_IJ = sum over i in I, j in J of a_ij, summed row by row of A_c (members of I listed by a
+// counting sort) into a dense accumulator.
+void galerkin_entries(const RowMajorSparse& matrix, const std::vector<int>& aggregate, int count,
+                      int offset, std::vector<Eigen::Triplet<double>>& entries) {
+  const std::size_t n = aggregate.size(), nc = static_cast<std::size_t>(count);
+  std::vector<std::size_t> first(nc + 1, 0), member(n);
+  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(aggregate[i]) + 1];
+  for (std::size_t c = 0; c < nc; ++c) first[c + 1] += first[c];
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) member[fill[static_cast<std::size_t>(aggregate[i])]++] = i;
+  }
+  std::vector<double> accumulator(nc, 0.0);
+  std::vector<int> touched;
+  std::vector<char> seen(nc, 0);
+  for (std::size_t c = 0; c < nc; ++c) {
+    for (std::size_t k = first[c]; k < first[c + 1]; ++k)
+      for (RowMajorSparse::InnerIterator it(matrix, static_cast<long>(member[k])); it; ++it) {
+        const int col = aggregate[static_cast<std::size_t>(it.col())];
+        if (!seen[static_cast<std::size_t>(col)]) {
+          seen[static_cast<std::size_t>(col)] = 1;
+          touched.push_back(col);
+        }
+        accumulator[static_cast<std::size_t>(col)] += it.value();
+      }
+    for (int col : touched) {
+      entries.emplace_back(static_cast<int>(c) + offset, col + offset,
+                           accumulator[static_cast<std::size_t>(col)]);
+      accumulator[static_cast<std::size_t>(col)] = 0.0;
+      seen[static_cast<std::size_t>(col)] = 0;
+    }
+    touched.clear();
+  }
+}
+
 // CoarseFactor: SimplicialLDLT for the SPD systems, SparseLU for the general ones (A_c = P^T A P
 // is then as non-symmetric as A).
 template <class CoarseFactor>
@@ -97,38 +133,8 @@ class TwoLevel {
       : inverse_diagonal_(matrix.diagonal().cwiseInverse()) {
     if (!coarse) return;
     aggregate_ = aggregate_nodes(matrix, coarse_size_);
-    // A_c = P^T A P: (A_c)_IJ = sum over i in I, j in J of a_ij, summed row by row of A_c
-    // (members of I listed by a counting sort) into a dense accumulator.
-    const std::size_t n = aggregate_.size(), nc = static_cast<std::size_t>(coarse_size_);
-    std::vector<std::size_t> first(nc + 1, 0), member(n);
-    for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(aggregate_[i]) + 1];
-    for (std::size_t c = 0; c < nc; ++c) first[c + 1] += first[c];
-    {
-      std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-      for (std::size_t i = 0; i < n; ++i)
-        member[fill[static_cast<std::size_t>(aggregate_[i])]++] = i;
-    }
     std::vector<Eigen::Triplet<double>> entries;
-    std::vector<double> accumulator(nc, 0.0);
-    std::vector<int> touched;
-    std::vector<char> seen(nc, 0);
-    for (std::size_t c = 0; c < nc; ++c) {
-      for (std::size_t k = first[c]; k < first[c + 1]; ++k)
-        for (RowMajorSparse::InnerIterator it(matrix, static_cast<long>(member[k])); it; ++it) {
-          const int col = aggregate_[static_cast<std::size_t>(it.col())];
-          if (!seen[static_cast<std::size_t>(col)]) {
-            seen[static_cast<std::size_t>(col)] = 1;
-            touched.push_back(col);
-          }
-          accumulator[static_cast<std::size_t>(col)] += it.value();
-        }
-      for (int col : touched) {
-        entries.emplace_back(static_cast<int>(c), col, accumulator[static_cast<std::size_t>(col)]);
-        accumulator[static_cast<std::size_t>(col)] = 0.0;
-        seen[static_cast<std::size_t>(col)] = 0;
-      }
-      touched.clear();
-    }
+    galerkin_entries(matrix, aggregate_, coarse_size_, 0, entries);
     Eigen::SparseMatrix<double> coarse_matrix(coarse_size_, coarse_size_);
     coarse_matrix.setFromTriplets(entries.begin(), entries.end());
     factor_.compute(coarse_matrix);
@@ -292,17 +298,157 @@ CgReport solve_general(const RowMajorSparse& matrix, const Eigen::VectorXd& rhs,
   return report;
 }
 
+Eigen::SparseMatrix<double> CoarseBasis::prolongation() const {
+  const long n = static_cast<long>(aggregate.size());
+  std::vector<Eigen::Triplet<double>> entries;
+  for (long i = 0; i < n; ++i) {
+    const int j = aggregate[static_cast<std::size_t>(i)];
+    for (int m = 0; m < modes(j); ++m) {
+      const auto& v = value[static_cast<std::size_t>(i)];
+      if (v[2 * m] != 0.0) entries.emplace_back(i, first[j] + m, v[2 * m]);
+      if (v[2 * m + 1] != 0.0) entries.emplace_back(n + i, first[j] + m, v[2 * m + 1]);
+    }
+  }
+  Eigen::SparseMatrix<double> p(2 * n, columns());
+  p.setFromTriplets(entries.begin(), entries.end());
+  return p;
+}
+
+CoarseCoupling probed_coarse_coupling(const BlockOperator& coupling, long rows) {
+  return [coupling, rows](const CoarseBasis& basis) {
+    const Eigen::SparseMatrix<double> prolongation = basis.prolongation();
+    const long count = prolongation.cols();
+    Eigen::MatrixXd fine(rows, 2), image(rows, 2);
+    const Eigen::SparseMatrix<double> restriction = prolongation.transpose();
+    std::vector<Eigen::Triplet<double>> entries;
+    for (long column = 0; column < count; ++column) {
+      const Eigen::VectorXd p = prolongation.col(column);
+      fine.col(0) = p.head(rows);
+      fine.col(1) = p.tail(rows);
+      image.setZero();
+      coupling(fine, image);
+      Eigen::VectorXd stacked(2 * rows);
+      stacked << image.col(0), image.col(1);
+      const Eigen::VectorXd coarse = restriction * stacked;
+      for (long row = 0; row < count; ++row)
+        if (coarse[row] != 0.0) entries.emplace_back(row, column, coarse[row]);
+    }
+    Eigen::SparseMatrix<double> result(count, count);
+    result.setFromTriplets(entries.begin(), entries.end());
+    return result;
+  };
+}
+
+CoarseBasis coupled_coarse_basis(const RowMajorSparse& matrix, const Eigen::MatrixXd* positions) {
+  CoarseBasis basis;
+  int count = 0;
+  basis.aggregate = aggregate_nodes(matrix, count);
+  const std::size_t n = basis.aggregate.size(), nc = static_cast<std::size_t>(count);
+  std::vector<double> cx(nc, 0.0), cy(nc, 0.0), radius(nc, 0.0);
+  std::vector<int> size(nc, 0);
+  if (positions) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto j = static_cast<std::size_t>(basis.aggregate[i]);
+      cx[j] += (*positions)(static_cast<long>(i), 0);
+      cy[j] += (*positions)(static_cast<long>(i), 1);
+      ++size[j];
+    }
+    for (std::size_t j = 0; j < nc; ++j) cx[j] /= size[j], cy[j] /= size[j];
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto j = static_cast<std::size_t>(basis.aggregate[i]);
+      const double dx = (*positions)(static_cast<long>(i), 0) - cx[j];
+      const double dy = (*positions)(static_cast<long>(i), 1) - cy[j];
+      radius[j] += dx * dx + dy * dy;
+    }
+    for (std::size_t j = 0; j < nc; ++j) radius[j] = std::sqrt(radius[j] / size[j]);
+  }
+  basis.first.assign(nc + 1, 0);
+  for (std::size_t j = 0; j < nc; ++j)
+    basis.first[j + 1] = basis.first[j] + (radius[j] > 0.0 ? 4 : 2);
+  basis.value.assign(n, {1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto j = static_cast<std::size_t>(basis.aggregate[i]);
+    if (radius[j] == 0.0) continue;
+    const double dx = ((*positions)(static_cast<long>(i), 0) - cx[j]) / radius[j];
+    const double dy = ((*positions)(static_cast<long>(i), 1) - cy[j]) / radius[j];
+    auto& v = basis.value[i];
+    v[4] = -dy, v[5] = dx;  // rotation
+    v[6] = dx, v[7] = dy;   // dilatation
+  }
+  return basis;
+}
+
 namespace {
+
+// The coarse level of the coupled preconditioner: A2_c = P2^T (blockdiag(A_x, A_z) + C) P2, the
+// aggregates those of A_z (A_x has the same graph), factorised by LDL^T when the system is
+// symmetric (usable only if the factor's D is positive: A2_c SPD) and by LU otherwise.
+class CoupledCoarse {
+ public:
+  CoupledCoarse(const RowMajorSparse& matrix_x, const RowMajorSparse& matrix_z,
+                const CoupledCoarseSpace& space, bool symmetric)
+      : symmetric_(symmetric) {
+    const CoarseBasis basis = coupled_coarse_basis(matrix_z, space.positions);
+    prolongation_ = basis.prolongation();
+    const long n = matrix_z.rows();
+    restriction_ = prolongation_.transpose();
+    const Eigen::SparseMatrix<double> px = prolongation_.topRows(n),
+                                      pz = prolongation_.bottomRows(n);
+    const Eigen::SparseMatrix<double> ax = matrix_x, az = matrix_z;
+    Eigen::SparseMatrix<double> coarse = Eigen::SparseMatrix<double>(px.transpose()) * (ax * px);
+    coarse += Eigen::SparseMatrix<double>(pz.transpose()) * (az * pz);
+    coarse += space.coupling(basis);
+    if (symmetric_) {
+      ldlt_.compute(coarse);
+      usable_ = ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 0.0;
+    } else {
+      lu_.compute(coarse);
+      usable_ = lu_.info() == Eigen::Success;
+    }
+  }
+
+  bool usable() const { return usable_; }
+
+  // z += P2 A2_c^-1 P2^T r.
+  void add_correction(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
+    const long n = r.rows();
+    Eigen::VectorXd stacked(2 * n);
+    stacked << r.col(0), r.col(1);
+    const Eigen::VectorXd restricted = restriction_ * stacked;
+    const Eigen::VectorXd correction = symmetric_ ? Eigen::VectorXd(ldlt_.solve(restricted))
+                                                  : Eigen::VectorXd(lu_.solve(restricted));
+    const Eigen::VectorXd fine = prolongation_ * correction;
+    z.col(0) += fine.head(n);
+    z.col(1) += fine.tail(n);
+  }
+
+ private:
+  bool symmetric_;
+  Eigen::SparseMatrix<double> prolongation_, restriction_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
+  bool usable_ = false;
+};
 
 // The block-diagonal part and the preconditioner of solve_block.
 class BlockSystem {
  public:
   BlockSystem(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
-              const BlockOperator& coupling, bool symmetric)
+              const BlockOperator& coupling, bool symmetric, const CoupledCoarseSpace* coarse_space)
       : matrix_x_(matrix_x ? *matrix_x : matrix_z),
         matrix_z_(matrix_z),
         coupling_(coupling),
         shared_(matrix_x == nullptr) {
+    if (coarse_space) {
+      coupled_ = std::make_unique<CoupledCoarse>(matrix_x_, matrix_z_, *coarse_space, symmetric);
+      if (coupled_->usable()) {
+        inverse_diagonal_.resize(matrix_z.rows(), 2);
+        inverse_diagonal_.col(0) = matrix_x_.diagonal().cwiseInverse();
+        inverse_diagonal_.col(1) = matrix_z_.diagonal().cwiseInverse();
+        return;
+      }
+      coupled_.reset();  // not SPD: the per-component preconditioner below
+    }
     if (symmetric) {
       symmetric_z_ = std::make_unique<SymmetricTwoLevel>(matrix_z, true);
       if (!shared_) symmetric_x_ = std::make_unique<SymmetricTwoLevel>(matrix_x_, true);
@@ -328,6 +474,11 @@ class BlockSystem {
   }
 
   void precondition(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
+    if (coupled_) {
+      z = inverse_diagonal_.cwiseProduct(r);
+      coupled_->add_correction(r, z);
+      return;
+    }
     if (shared_) {
       if (symmetric_z_) symmetric_z_->apply(r, z);
       else general_z_->apply(r, z);
@@ -354,6 +505,8 @@ class BlockSystem {
   bool shared_;
   std::unique_ptr<SymmetricTwoLevel> symmetric_x_, symmetric_z_;
   std::unique_ptr<GeneralTwoLevel> general_x_, general_z_;
+  std::unique_ptr<CoupledCoarse> coupled_;
+  Eigen::MatrixXd inverse_diagonal_;  // n x 2, with coupled_
 };
 
 double frobenius_dot(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
@@ -411,9 +564,10 @@ void block_bicgstab(const BlockSystem& system, const Eigen::MatrixXd& rhs, Eigen
 
 CgReport solve_block(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
                      const BlockOperator& coupling, bool symmetric, const Eigen::MatrixXd& rhs,
-                     Eigen::MatrixXd& solution, double rtol, long max_iterations) {
+                     Eigen::MatrixXd& solution, double rtol, long max_iterations,
+                     const CoupledCoarseSpace* coarse_space) {
   CgReport report;
-  const BlockSystem system(matrix_x, matrix_z, coupling, symmetric);
+  const BlockSystem system(matrix_x, matrix_z, coupling, symmetric, coarse_space);
   const double rhs_norm2 = rhs.squaredNorm();
   if (rhs_norm2 == 0.0) {
     solution.setZero();

@@ -180,8 +180,18 @@ LinearSolveReport ghosted_viscous_step(
       transpose.apply(x, acceleration);
       product -= dt * acceleration;
     };
+    // Coupled preconditioner: its coarse space holds the rotation and dilatation of every
+    // aggregate, with T's coarse image (aggregation_cg.hpp).
+    Eigen::MatrixXd positions(static_cast<long>(n), 2);
+    for (std::size_t a = 0; a < n; ++a)
+      positions.row(static_cast<long>(a)) << points[a].x, points[a].y;
+    CoupledCoarseSpace space;
+    space.positions = &positions;
+    space.coupling = [&](const CoarseBasis& basis) {
+      return Eigen::SparseMatrix<double>(-dt * transpose.coarse_image(basis));
+    };
     const CgReport solve = solve_block(separate_r ? &matrix_r : nullptr, matrix_z, coupling,
-                                       !separate_r, rhs, solution, rtol, max_iterations);
+                                       !separate_r, rhs, solution, rtol, max_iterations, &space);
     return unpack(solve, solution, n, velocity);
   }
   if (!separate_r) {

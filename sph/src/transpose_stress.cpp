@@ -2,6 +2,8 @@
 
 #include "runout/sph/transpose_stress.hpp"
 
+#include <algorithm>
+
 #include "runout/sph/predictor.hpp"
 
 namespace runout::sph {
@@ -122,6 +124,152 @@ void TransposeStress::apply(const Eigen::MatrixXd& velocity, Eigen::MatrixXd& ac
     ax[a] = sx;
     ay[a] = sy;
   }
+}
+
+namespace {
+
+// The entry of aggregate `j` in a short list, appended (zero) if absent.
+template <class Entry>
+Entry& entry_of(std::vector<Entry>& list, int j) {
+  for (Entry& e : list)
+    if (e.aggregate == j) return e;
+  list.push_back(Entry{});
+  list.back().aggregate = j;
+  return list.back();
+}
+
+Vec2 basis_value(const CoarseBasis& basis, std::size_t i, int m) {
+  return {basis.value[i][2 * m], basis.value[i][2 * m + 1]};
+}
+
+}  // namespace
+
+// Pass 1 of apply for the basis functions reaching particle c: their S_T / rho^2, extra terms.
+std::vector<TransposeStress::CoarseStress> TransposeStress::coarse_stress(
+    std::size_t c, const CoarseBasis& basis) const {
+  struct Gradient {
+    int aggregate;
+    std::array<Tensor2, 4> g;  // g_ij = d_j v_i as in apply: xx, xy = d_y v_x, yx = d_x v_y, yy
+    std::array<Vec2, 4> phi_gradient;
+  };
+  const bool axisymmetric = !radius_.empty();
+  std::vector<Gradient> gradients;
+  gradients.reserve(8);
+  auto add = [&](std::size_t node, Vec2 w, double sign, double inverse_radius) {
+    const int j = basis.aggregate[node];
+    Gradient& e = entry_of(gradients, j);
+    for (int m = 0; m < basis.modes(j); ++m) {
+      const Vec2 v = basis_value(basis, node, m);
+      e.g[m] = e.g[m] + Tensor2{sign * v.x * w.x, sign * v.x * w.y, v.y * w.x, v.y * w.y};
+      if (axisymmetric) e.phi_gradient[m] += (v.x * inverse_radius) * w;
+    }
+  };
+  Vec2 weight_sum{};
+  for (std::size_t k = neighbours_.begin(c); k < neighbours_.end(c); ++k) {
+    const Vec2 w = gradient_weight_[k];
+    weight_sum += w;
+    const std::size_t d = neighbours_.indices[k];
+    if (d >= ghost_end_) continue;  // dummies: v = 0, phi = 0
+    const bool ghost = d >= fluid_count_;
+    const std::size_t parent = ghost ? (*ghost_parent_)[d - fluid_count_] : d;
+    add(parent, w, ghost && reflected_ ? -1.0 : 1.0, axisymmetric ? 1.0 / radius_[parent] : 0.0);
+  }
+  // The -v_c (and -phi_c) of every difference.
+  add(c, -1.0 * weight_sum, 1.0, axisymmetric ? 1.0 / radius_[c] : 0.0);
+  const double eta = viscosity_[c];
+  const int own = basis.aggregate[c];
+  std::vector<CoarseStress> stresses(gradients.size());
+  for (std::size_t e = 0; e < gradients.size(); ++e) {
+    const int j = gradients[e].aggregate;
+    stresses[e].aggregate = j;
+    for (int m = 0; m < basis.modes(j); ++m) {
+      const double phi = axisymmetric && j == own ? basis_value(basis, c, m).x / radius_[c] : 0.0;
+      const Tensor2& g = gradients[e].g[m];
+      const double bulk = eta * (g.xx + g.yy + phi);
+      stresses[e].stress[m] = inverse_density2_[c] *
+                              Tensor2{eta * g.xx - bulk, eta * g.yx, eta * g.xy, eta * g.yy - bulk};
+      stresses[e].extra[m] = eta * gradients[e].phi_gradient[m];
+    }
+  }
+  return stresses;
+}
+
+Eigen::SparseMatrix<double> TransposeStress::coarse_image(const CoarseBasis& basis) const {
+  const std::size_t n = fluid_count_;
+  const int nc = basis.aggregates();
+  const long nl = static_cast<long>(n);
+  std::vector<std::vector<CoarseStress>> stress(n);
+#pragma omp parallel for schedule(static)
+  for (long ic = 0; ic < nl; ++ic)
+    stress[static_cast<std::size_t>(ic)] = coarse_stress(static_cast<std::size_t>(ic), basis);
+  // Members of every aggregate (counting sort): the coarse rows of aggregate I are sums over them.
+  std::vector<std::size_t> first(static_cast<std::size_t>(nc) + 1, 0), member(n);
+  for (std::size_t a = 0; a < n; ++a) ++first[static_cast<std::size_t>(basis.aggregate[a]) + 1];
+  for (int j = 0; j < nc; ++j) first[j + 1] += first[j];
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t a = 0; a < n; ++a)
+      member[fill[static_cast<std::size_t>(basis.aggregate[a])]++] = a;
+  }
+  // Pass 2 per aggregate I and member a: (T phi_J,m')_a for every basis function reaching a,
+  // projected on the basis functions phi_I,m of a into the 4 x 4 block (I, J).
+  struct Block {
+    int aggregate;
+    std::array<double, 16> value;  // [m][m']
+  };
+  struct Image {
+    int aggregate;
+    std::array<Vec2, 4> value;  // (T phi_J,m')_a
+  };
+  std::vector<std::vector<Block>> rows(static_cast<std::size_t>(nc));
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nc; ++i) {
+    std::vector<Block>& blocks = rows[static_cast<std::size_t>(i)];
+    std::vector<Image> image;
+    for (std::size_t k = first[i]; k < first[i + 1]; ++k) {
+      const std::size_t a = member[k];
+      image.clear();
+      auto add = [&](const CoarseStress& e, Vec2 w, bool mirror, bool self) {
+        Image& t = entry_of(image, e.aggregate);
+        for (int m = 0; m < basis.modes(e.aggregate); ++m) {
+          const Tensor2& s = e.stress[m];
+          const double sxy = mirror ? -s.xy : s.xy, syx = mirror ? -s.yx : s.yx;
+          t.value[m] += Vec2{s.xx * w.x + sxy * w.y, syx * w.x + s.yy * w.y};
+          if (self && !radius_.empty()) t.value[m] += inverse_density_[a] * e.extra[m];
+        }
+      };
+      Vec2 weight_sum{};
+      for (std::size_t kb = neighbours_.begin(a); kb < neighbours_.end(a); ++kb) {
+        const Vec2 w = divergence_weight_[kb];
+        weight_sum += w;
+        const std::size_t b = neighbours_.indices[kb];
+        if (b >= ghost_end_) continue;  // dummies: S = 0
+        const bool ghost = b >= n;
+        const std::size_t parent = ghost ? (*ghost_parent_)[b - n] : b;
+        for (const CoarseStress& e : stress[parent]) add(e, w, ghost && reflected_, false);
+      }
+      for (const CoarseStress& e : stress[a]) add(e, weight_sum, false, true);
+      for (const Image& t : image) {
+        Block& block = entry_of(blocks, t.aggregate);
+        for (int m = 0; m < basis.modes(i); ++m) {
+          const Vec2 phi = basis_value(basis, a, m);
+          for (int mp = 0; mp < basis.modes(t.aggregate); ++mp)
+            block.value[4 * m + mp] += phi.x * t.value[mp].x + phi.y * t.value[mp].y;
+        }
+      }
+    }
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int i = 0; i < nc; ++i)
+    for (const Block& block : rows[static_cast<std::size_t>(i)])
+      for (int m = 0; m < basis.modes(i); ++m)
+        for (int mp = 0; mp < basis.modes(block.aggregate); ++mp)
+          entries.emplace_back(static_cast<int>(basis.first[i] + m),
+                               static_cast<int>(basis.first[block.aggregate] + mp),
+                               block.value[4 * m + mp]);
+  Eigen::SparseMatrix<double> coarse(basis.columns(), basis.columns());
+  coarse.setFromTriplets(entries.begin(), entries.end());
+  return coarse;
 }
 
 }  // namespace runout::sph

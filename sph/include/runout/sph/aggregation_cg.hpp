@@ -20,7 +20,9 @@
 // Stopping rule as Eigen's ConjugateGradient: ||b - A x||_2 <= rtol ||b||_2 per right-hand side.
 
 #include <Eigen/SparseCore>
+#include <array>
 #include <functional>
+#include <vector>
 
 namespace runout::sph {
 
@@ -54,14 +56,58 @@ CgReport solve_general(const RowMajorSparse& matrix, const Eigen::VectorXd& rhs,
 // (transpose_stress.hpp):  [A_x X_0, A_z X_1] + C(X) = B  for X = [X_0 | X_1] (n x 2, the x or r
 // and the y or z components), A_x and A_z sparse (matrix_x nullptr: A_z for both), C a linear
 // operator that couples the components (`coupling` adds C(X) to its second argument).
-// Preconditioner: the two-level M of each diagonal block, one per column. Symmetric systems
-// (`symmetric`, the planar step) use CG with the inner product summed over both columns, and
-// fall back to BiCGSTAB from the current iterate if a search direction meets non-positive
-// curvature (C is symmetric but only the sum is positive definite, in the continuum); the others
-// use BiCGSTAB. Stopping rule: ||B - A X||_F <= rtol ||B||_F.
+// Symmetric systems (`symmetric`, the planar step) use CG with the inner product summed over both
+// columns, and fall back to BiCGSTAB from the current iterate if a search direction meets
+// non-positive curvature (C is symmetric but only the sum is positive definite, in the
+// continuum); the others use BiCGSTAB. Stopping rule: ||B - A X||_F <= rtol ||B||_F.
+//
+// Preconditioner without `coarse_space`: the two-level M of each diagonal block, one per column;
+// it does not see C. With it (the viscous step), the coupled two-level preconditioner
+//   M2^-1 = D2^-1 + P2 (P2^T K P2)^-1 P2^T,   K = blockdiag(A_x, A_z) + C,
+// D2 = blockdiag(diag A_x, diag A_z) (C's self-coupling of a particle is zero, planar: (T v)_x
+// depends on v_y alone and the 2 x 2 diagonal block of T at a particle cancels pair by pair),
+// and P2 the CoarseBasis below: on the aggregates of A_z, the constants of both components and the
+// rotation and dilatation of each aggregate. Those two are the linear fields with D' = 0, the
+// near-null space of div(2 eta D') where eta is large (a static zone moves rigidly), which the
+// piecewise constants of each component cannot represent: the coarse space of smoothed
+// aggregation for elasticity, whose near-null space is the rigid-body modes (Vaněk, Mandel &
+// Brezina 1996, Computing 56, §2; Saad 2003 §14.3 for the two-level additive form), here
+// unsmoothed. The coarse image of C is `coarse_space->coupling` (TransposeStress::coarse_image);
+// P2^T K P2 is factorised by LDL^T (symmetric; used only if positive definite, otherwise the
+// per-column preconditioner) or LU. Measured on Group A a = 0.6 (doc/numerics.md §1.11): 91 -> 34
+// block iterations a step at dx = 1 mm; constants alone in P2 (with C) leave it at 49 of 50 at 2 mm.
 using BlockOperator = std::function<void(const Eigen::MatrixXd&, Eigen::MatrixXd&)>;
+// The coarse space P2 of the coupled preconditioner (above): every node in one aggregate J, whose
+// basis functions are columns first[J] .. first[J + 1] of P2 (2n x N: rows [0, n) the x or r,
+// [n, 2n) the y or z component): the constants (1, 0) and (0, 1) and, for an aggregate of at
+// least two distinct positions, the rotation (-y', x') and the dilatation (x', y') about its
+// centroid, scaled by its rms radius. `value[i]` holds the (x, y) values at node i of its
+// aggregate's basis functions, in that order.
+struct CoarseBasis {
+  std::vector<int> aggregate;
+  std::vector<long> first;
+  std::vector<std::array<double, 8>> value;
+  int aggregates() const { return static_cast<int>(first.size()) - 1; }
+  long columns() const { return first.back(); }
+  int modes(int j) const { return static_cast<int>(first[j + 1] - first[j]); }
+  Eigen::SparseMatrix<double> prolongation() const;  // P2
+};
+// That basis on the aggregates of `matrix` (solve_spd's aggregation); without positions (n x 2),
+// the constants only.
+CoarseBasis coupled_coarse_basis(const RowMajorSparse& matrix, const Eigen::MatrixXd* positions);
+// The coarse image P2^T C P2 (N x N) of the coupling C.
+using CoarseCoupling = std::function<Eigen::SparseMatrix<double>(const CoarseBasis&)>;
+struct CoupledCoarseSpace {
+  const Eigen::MatrixXd* positions = nullptr;  // n x 2
+  CoarseCoupling coupling;
+};
 CgReport solve_block(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
                      const BlockOperator& coupling, bool symmetric, const Eigen::MatrixXd& rhs,
-                     Eigen::MatrixXd& solution, double rtol, long max_iterations);
+                     Eigen::MatrixXd& solution, double rtol, long max_iterations,
+                     const CoupledCoarseSpace* coarse_space = nullptr);
+
+// P2^T C P2 by probing: C applied to every basis function (N products of C; a reference for
+// tests, too slow for a step).
+CoarseCoupling probed_coarse_coupling(const BlockOperator& coupling, long rows);
 
 }  // namespace runout::sph

@@ -34,11 +34,14 @@
 // Gradients are evaluated once per step (frozen positions, eta and rho: the same linearisation
 // as the Morris part) and the operator is applied matrix-free inside the Krylov solve.
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
+#include "runout/sph/aggregation_cg.hpp"
 #include "runout/sph/kernel.hpp"
 #include "runout/sph/neighbour_search.hpp"
 
@@ -58,6 +61,12 @@ class TransposeStress {
   // acceleration (n x 2: the x or r and the y or z components) = T velocity (n x 2).
   void apply(const Eigen::MatrixXd& velocity, Eigen::MatrixXd& acceleration) const;
 
+  // The coarse image P2^T T P2 (N x N) of the coupled preconditioner's coarse space
+  // (aggregation_cg.hpp): the two passes of apply run on the basis functions of every aggregate
+  // that reaches a particle, at the cost of about as many applications of T as basis functions
+  // per aggregate, instead of the 2N applications of probing.
+  Eigen::SparseMatrix<double> coarse_image(const CoarseBasis& basis) const;
+
  private:
   const NeighbourList& neighbours_;
   const std::vector<double>& viscosity_;
@@ -75,6 +84,15 @@ class TransposeStress {
   mutable std::vector<Tensor2> point_stress_;      // S_T / rho^2
   mutable std::vector<Vec2> extra_;                // axisymmetric extra terms per fluid particle
   mutable std::vector<double> point_radial_rate_;  // phi = v_r / r per point (axisymmetric)
+
+  // coarse_image: S_T / rho^2 and the axisymmetric extra term of the basis functions of one
+  // aggregate at a particle.
+  struct CoarseStress {
+    int aggregate;
+    std::array<Tensor2, 4> stress;
+    std::array<Vec2, 4> extra;
+  };
+  std::vector<CoarseStress> coarse_stress(std::size_t c, const CoarseBasis& basis) const;
 };
 
 }  // namespace runout::sph

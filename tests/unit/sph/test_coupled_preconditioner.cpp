@@ -1,0 +1,197 @@
+// The coupled two-level preconditioner of the deviatoric viscous step (sph/aggregation_cg.hpp,
+// solve_block with a CoupledCoarseSpace) on a lattice block over a dummy bed: the coarse image of
+// T computed by TransposeStress::coarse_image against probing, the zero self-coupling of T that
+// lets the fine level be the Morris diagonal, and the iterations saved on a stiff system.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "runout/sph/aggregation_cg.hpp"
+#include "runout/sph/ghost_particles.hpp"
+#include "runout/sph/neighbour_search.hpp"
+#include "runout/sph/predictor.hpp"
+#include "runout/sph/scene.hpp"
+#include "runout/sph/transpose_stress.hpp"
+
+using namespace runout::sph;
+
+namespace {
+
+constexpr double kDensity = 1000.0;  // rho_0 [kg/m^3]
+constexpr double kDx = 0.01;
+
+// A lattice block [0, width) x [0, height) over three dummy layers (planar), or with axis ghosts
+// and no bed (axisymmetric): points = [fluid | ghosts | dummies], masses rho_0 dx^2.
+struct Block {
+  std::vector<Vec2> points;
+  std::size_t fluid_count = 0;
+  GhostSet ghosts;
+  NeighbourList neighbours;
+  std::vector<double> mass, density, viscosity;
+  GhostLayout layout;
+};
+
+Block make_block(const CubicSplineKernel& kernel, int columns, int rows, bool axisymmetric,
+                 double eta_min, double eta_max) {
+  Block b;
+  add_lattice_block(b.points, 0.0, columns * kDx, 0.0, rows * kDx, kDx);
+  b.fluid_count = b.points.size();
+  b.layout.fluid_count = b.fluid_count;
+  if (axisymmetric) {
+    b.ghosts = make_axis_ghosts(b.points, kernel.support_radius());
+    b.points.insert(b.points.end(), b.ghosts.position.begin(), b.ghosts.position.end());
+    b.layout.ghost_count = b.ghosts.parent.size();
+    b.layout.ghost_parent = &b.ghosts.parent;
+    b.layout.reflected = b.layout.axisymmetric = true;
+  } else {
+    add_lattice_block(b.points, -3.0 * kDx, (columns + 3) * kDx, -3.0 * kDx, 0.0, kDx);
+  }
+  b.neighbours = find_neighbours(b.points, 0, b.fluid_count, kernel.support_radius());
+  b.mass.assign(b.points.size(), kDensity * kDx * kDx);
+  b.density.assign(b.points.size(), kDensity);
+  // A stiff lower part under a soft top (log-uniform random within each), as a column at rest
+  // under a flowing layer.
+  std::mt19937_64 generator(5);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  b.viscosity.resize(b.fluid_count);
+  for (std::size_t a = 0; a < b.fluid_count; ++a) {
+    const double top = b.points[a].y > 0.6 * rows * kDx ? 1.0 : 0.0;
+    const double eta = top ? eta_min : eta_max;
+    b.viscosity[a] = eta * std::pow(10.0, uniform(generator) - 0.5);
+  }
+  return b;
+}
+
+// I - dt L_eta of the planar Morris operator (predictor.hpp; dummies: v = 0, eta_b = eta_a).
+RowMajorSparse morris_matrix(const Block& b, const CubicSplineKernel& kernel, double dt) {
+  std::vector<Eigen::Triplet<double>> entries;
+  for (std::size_t a = 0; a < b.fluid_count; ++a) {
+    double diagonal = 1.0;
+    for (std::size_t k = b.neighbours.begin(a); k < b.neighbours.end(a); ++k) {
+      const std::size_t j = b.neighbours.indices[k];
+      const double r = norm(b.points[a] - b.points[j]);
+      const double eta_j = j < b.fluid_count ? b.viscosity[j] : b.viscosity[a];
+      const double c =
+          b.mass[j] * (b.viscosity[a] + eta_j) / (kDensity * kDensity) * kernel.derivative(r) / r;
+      diagonal -= dt * c;
+      if (j < b.fluid_count) entries.emplace_back(a, j, dt * c);
+    }
+    entries.emplace_back(a, a, diagonal);
+  }
+  const long n = static_cast<long>(b.fluid_count);
+  RowMajorSparse matrix(n, n);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  return matrix;
+}
+
+Eigen::MatrixXd positions_of(const Block& b) {
+  Eigen::MatrixXd x(static_cast<long>(b.fluid_count), 2);
+  for (std::size_t a = 0; a < b.fluid_count; ++a)
+    x.row(static_cast<long>(a)) << b.points[a].x, b.points[a].y;
+  return x;
+}
+
+BlockOperator apply_of(const TransposeStress& t) {
+  return [&t](const Eigen::MatrixXd& x, Eigen::MatrixXd& product) {
+    Eigen::MatrixXd tx(x.rows(), 2);
+    t.apply(x, tx);
+    product += tx;
+  };
+}
+
+}  // namespace
+
+TEST(CoupledPreconditioner, CoarseImageOfTEqualsProbing) {
+  // P2^T T P2 from the two passes on the basis functions (coarse_image) must equal T applied to
+  // every basis function and restricted (probing), entry by entry to rounding: planar with a
+  // dummy bed, and axisymmetric with reflected axis ghosts and the extra terms of phi = v_r / r.
+  const CubicSplineKernel kernel(1.3 * kDx);
+  for (const bool axisymmetric : {false, true}) {
+    const Block b = make_block(kernel, 14, 10, axisymmetric, 1.0, 50.0);
+    const TransposeStress t(b.points, b.neighbours, b.layout, b.points.size(), b.mass, b.density,
+                            b.viscosity, kernel);
+    const Eigen::MatrixXd x = positions_of(b);
+    const CoarseBasis basis = coupled_coarse_basis(morris_matrix(b, kernel, 1e-3), &x);
+    ASSERT_GT(basis.columns(), 3L * basis.aggregates());  // rotations and dilatations present
+    const Eigen::MatrixXd direct = Eigen::MatrixXd(t.coarse_image(basis));
+    const Eigen::MatrixXd probed = Eigen::MatrixXd(
+        probed_coarse_coupling(apply_of(t), static_cast<long>(b.fluid_count))(basis));
+    ASSERT_GT(probed.norm(), 0.0);
+    EXPECT_LT((direct - probed).norm(), 1e-12 * probed.norm()) << "axisymmetric " << axisymmetric;
+  }
+}
+
+TEST(CoupledPreconditioner, PlanarTHasNoSelfCoupling) {
+  // (T e)_a = 0 at a for a unit velocity e at particle a alone, both components: every pair's
+  // contribution is (r_y r_x - r_x r_y) = 0, which is why the fine level of the coupled
+  // preconditioner is the diagonal of the Morris blocks alone.
+  const CubicSplineKernel kernel(1.3 * kDx);
+  const Block b = make_block(kernel, 10, 8, false, 1.0, 50.0);
+  const TransposeStress t(b.points, b.neighbours, b.layout, b.points.size(), b.mass, b.density,
+                          b.viscosity, kernel);
+  const long n = static_cast<long>(b.fluid_count);
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, 2), te(n, 2);
+  double scale = 0.0;
+  for (long a = 0; a < n; a += 7)
+    for (int c = 0; c < 2; ++c) {
+      e.setZero();
+      e(a, c) = 1.0;
+      t.apply(e, te);
+      scale = std::max(scale, te.cwiseAbs().maxCoeff());
+      EXPECT_NEAR(te(a, 0), 0.0, 1e-12 * scale);
+      EXPECT_NEAR(te(a, 1), 0.0, 1e-12 * scale);
+    }
+  EXPECT_GT(scale, 0.0);
+}
+
+TEST(CoupledPreconditioner, StiffDeviatoricSystemNeedsFewerIterations) {
+  // (I - dt L - dt T) X = B with dt eta / (rho dx^2) from 1 to 10^3 (a stiff base under a soft top,
+  // the granular column's regime): the near-null space of the stiff part holds the rotation and
+  // dilatation of each aggregate, which the per-component constants of the old coarse space miss
+  // and the coupled coarse space contains. Both must reach the tolerance; the coupled one in at
+  // most 2/3 of the block-CG iterations (measured 54 against 96 when written; on Group A at 1 mm,
+  // 34 against 91, doc/numerics.md §1.11), and to the same solution within the tolerance.
+  const CubicSplineKernel kernel(1.3 * kDx);
+  const double dt = 1.0;
+  const double eta_soft = kDensity * kDx * kDx / dt, eta_stiff = 1e3 * eta_soft;
+  const Block b = make_block(kernel, 50, 30, false, eta_soft, eta_stiff);
+  const TransposeStress t(b.points, b.neighbours, b.layout, b.points.size(), b.mass, b.density,
+                          b.viscosity, kernel);
+  const RowMajorSparse a = morris_matrix(b, kernel, dt);
+  const BlockOperator coupling = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& product) {
+    Eigen::MatrixXd tx(x.rows(), 2);
+    t.apply(x, tx);
+    product -= dt * tx;
+  };
+  const long n = a.rows();
+  std::mt19937_64 generator(3);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd rhs(n, 2);
+  for (long i = 0; i < rhs.size(); ++i) rhs.data()[i] = normal(generator);
+  const Eigen::MatrixXd x = positions_of(b);
+  CoupledCoarseSpace space;
+  space.positions = &x;
+  space.coupling = [&](const CoarseBasis& basis) {
+    return Eigen::SparseMatrix<double>(-dt * t.coarse_image(basis));
+  };
+  const double rtol = 1e-8;
+  Eigen::MatrixXd old_solution = Eigen::MatrixXd::Zero(n, 2), new_solution = old_solution;
+  const CgReport old_report =
+      solve_block(nullptr, a, coupling, true, rhs, old_solution, rtol, 5000);
+  const CgReport new_report =
+      solve_block(nullptr, a, coupling, true, rhs, new_solution, rtol, 5000, &space);
+  ASSERT_TRUE(old_report.success);
+  ASSERT_TRUE(new_report.success);
+  EXPECT_FALSE(new_report.fallback);
+  Eigen::MatrixXd residual(n, 2);
+  residual = a * new_solution;
+  coupling(new_solution, residual);
+  EXPECT_LE((rhs - residual).norm(), rtol * rhs.norm() * (1.0 + 1e-6));
+  EXPECT_LE(3 * new_report.iterations, 2 * old_report.iterations)
+      << "coupled " << new_report.iterations << ", per component " << old_report.iterations;
+  std::printf("block-CG iterations: per-component coarse space %ld, coupled %ld\n",
+              old_report.iterations, new_report.iterations);
+}
