@@ -4,6 +4,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -314,28 +315,84 @@ Eigen::SparseMatrix<double> CoarseBasis::prolongation() const {
   return p;
 }
 
+void aggregate_members(const CoarseBasis& basis, std::vector<std::size_t>& first,
+                       std::vector<std::size_t>& member) {
+  const std::size_t n = basis.aggregate.size();
+  const auto nc = static_cast<std::size_t>(basis.aggregates());
+  first.assign(nc + 1, 0);
+  member.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(basis.aggregate[i]) + 1];
+  for (std::size_t j = 0; j < nc; ++j) first[j + 1] += first[j];
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    member[fill[static_cast<std::size_t>(basis.aggregate[i])]++] = i;
+}
+
+std::array<double, 16>& coarse_block(CoarseBlocks& blocks, int i, int j) {
+  std::vector<CoarseBlock>& row = blocks[static_cast<std::size_t>(i)];
+  for (CoarseBlock& block : row)
+    if (block.aggregate == j) return block.value;
+  row.push_back(CoarseBlock{j, {}});
+  return row.back().value;
+}
+
+Eigen::SparseMatrix<double> coarse_matrix(const CoarseBasis& basis, const CoarseBlocks& blocks) {
+  // Row by row in ascending column order (blocks sorted by aggregate), then column-major.
+  const long columns = basis.columns();
+  Eigen::SparseMatrix<double, Eigen::RowMajor> rows(columns, columns);
+  std::size_t nonzeros = 0;
+  for (int i = 0; i < basis.aggregates(); ++i)
+    for (const CoarseBlock& block : blocks[static_cast<std::size_t>(i)])
+      nonzeros += static_cast<std::size_t>(basis.modes(i) * basis.modes(block.aggregate));
+  rows.reserve(static_cast<long>(nonzeros));
+  std::vector<const CoarseBlock*> sorted;
+  for (int i = 0; i < basis.aggregates(); ++i) {
+    sorted.clear();
+    for (const CoarseBlock& block : blocks[static_cast<std::size_t>(i)]) sorted.push_back(&block);
+    std::sort(sorted.begin(), sorted.end(), [](const CoarseBlock* x, const CoarseBlock* y) {
+      return x->aggregate < y->aggregate;
+    });
+    for (int m = 0; m < basis.modes(i); ++m) {
+      const long row = basis.first[static_cast<std::size_t>(i)] + m;
+      rows.startVec(row);
+      for (const CoarseBlock* block : sorted)
+        for (int mp = 0; mp < basis.modes(block->aggregate); ++mp)
+          rows.insertBack(row, basis.first[static_cast<std::size_t>(block->aggregate)] + mp) =
+              block->value[static_cast<std::size_t>(4 * m + mp)];
+    }
+  }
+  rows.finalize();
+  return Eigen::SparseMatrix<double>(rows);
+}
+
 CoarseCoupling probed_coarse_coupling(const BlockOperator& coupling, long rows) {
-  return [coupling, rows](const CoarseBasis& basis) {
+  return [coupling, rows](const CoarseBasis& basis, CoarseBlocks& blocks) {
     const Eigen::SparseMatrix<double> prolongation = basis.prolongation();
-    const long count = prolongation.cols();
-    Eigen::MatrixXd fine(rows, 2), image(rows, 2);
     const Eigen::SparseMatrix<double> restriction = prolongation.transpose();
-    std::vector<Eigen::Triplet<double>> entries;
-    for (long column = 0; column < count; ++column) {
+    // Aggregate and mode of every coarse column.
+    std::vector<int> owner(static_cast<std::size_t>(basis.columns())), mode(owner.size());
+    for (int j = 0; j < basis.aggregates(); ++j)
+      for (int m = 0; m < basis.modes(j); ++m) {
+        owner[static_cast<std::size_t>(basis.first[static_cast<std::size_t>(j)] + m)] = j;
+        mode[static_cast<std::size_t>(basis.first[static_cast<std::size_t>(j)] + m)] = m;
+      }
+    Eigen::MatrixXd fine(rows, 2), image(rows, 2);
+    Eigen::VectorXd stacked(2 * rows);
+    for (long column = 0; column < basis.columns(); ++column) {
       const Eigen::VectorXd p = prolongation.col(column);
       fine.col(0) = p.head(rows);
       fine.col(1) = p.tail(rows);
       image.setZero();
       coupling(fine, image);
-      Eigen::VectorXd stacked(2 * rows);
       stacked << image.col(0), image.col(1);
       const Eigen::VectorXd coarse = restriction * stacked;
-      for (long row = 0; row < count; ++row)
-        if (coarse[row] != 0.0) entries.emplace_back(row, column, coarse[row]);
+      for (long row = 0; row < basis.columns(); ++row) {
+        if (coarse[row] == 0.0) continue;
+        const auto r = static_cast<std::size_t>(row), c = static_cast<std::size_t>(column);
+        coarse_block(blocks, owner[r], owner[c])[static_cast<std::size_t>(4 * mode[r] + mode[c])] +=
+            coarse[row];
+      }
     }
-    Eigen::SparseMatrix<double> result(count, count);
-    result.setFromTriplets(entries.begin(), entries.end());
-    return result;
   };
 }
 
@@ -380,6 +437,58 @@ CoarseBasis coupled_coarse_basis(const RowMajorSparse& matrix, const Eigen::Matr
 
 namespace {
 
+// P2^T blockdiag(A_x, A_z) P2 by blocks: per aggregate I and member a, each row of A_x and A_z
+// summed against the basis functions per aggregate J of its columns, then against those of a.
+CoarseBlocks diagonal_galerkin(const RowMajorSparse& matrix_x, const RowMajorSparse& matrix_z,
+                               const CoarseBasis& basis) {
+  struct RowSum {
+    int aggregate;
+    std::array<double, 8> value;  // sum_b a_ab phi_m'(b), x (A_x) and y (A_z) per mode m'
+  };
+  std::vector<std::size_t> first, member;
+  aggregate_members(basis, first, member);
+  CoarseBlocks blocks(static_cast<std::size_t>(basis.aggregates()));
+  const int nc = basis.aggregates();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nc; ++i) {
+    std::vector<RowSum> sums;
+    for (std::size_t k = first[static_cast<std::size_t>(i)];
+         k < first[static_cast<std::size_t>(i) + 1]; ++k) {
+      const auto a = static_cast<long>(member[k]);
+      sums.clear();
+      auto add = [&](const RowMajorSparse& matrix, int component) {
+        for (RowMajorSparse::InnerIterator it(matrix, a); it; ++it) {
+          const auto b = static_cast<std::size_t>(it.col());
+          const int j = basis.aggregate[b];
+          RowSum* sum = nullptr;
+          for (RowSum& s : sums)
+            if (s.aggregate == j) sum = &s;
+          if (!sum) {
+            sums.push_back(RowSum{j, {}});
+            sum = &sums.back();
+          }
+          for (int mp = 0; mp < basis.modes(j); ++mp)
+            sum->value[static_cast<std::size_t>(2 * mp + component)] +=
+                it.value() * basis.value[b][static_cast<std::size_t>(2 * mp + component)];
+        }
+      };
+      add(matrix_x, 0);
+      add(matrix_z, 1);
+      const auto& phi = basis.value[static_cast<std::size_t>(a)];
+      for (const RowSum& s : sums) {
+        std::array<double, 16>& block = coarse_block(blocks, i, s.aggregate);
+        for (int m = 0; m < basis.modes(i); ++m)
+          for (int mp = 0; mp < basis.modes(s.aggregate); ++mp)
+            block[static_cast<std::size_t>(4 * m + mp)] +=
+                phi[static_cast<std::size_t>(2 * m)] * s.value[static_cast<std::size_t>(2 * mp)] +
+                phi[static_cast<std::size_t>(2 * m + 1)] *
+                    s.value[static_cast<std::size_t>(2 * mp + 1)];
+      }
+    }
+  }
+  return blocks;
+}
+
 // The coarse level of the coupled preconditioner: A2_c = P2^T (blockdiag(A_x, A_z) + C) P2, the
 // aggregates those of A_z (A_x has the same graph), factorised by LDL^T when the system is
 // symmetric (usable only if the factor's D is positive: A2_c SPD) and by LU otherwise.
@@ -390,14 +499,10 @@ class CoupledCoarse {
       : symmetric_(symmetric) {
     const CoarseBasis basis = coupled_coarse_basis(matrix_z, space.positions);
     prolongation_ = basis.prolongation();
-    const long n = matrix_z.rows();
     restriction_ = prolongation_.transpose();
-    const Eigen::SparseMatrix<double> px = prolongation_.topRows(n),
-                                      pz = prolongation_.bottomRows(n);
-    const Eigen::SparseMatrix<double> ax = matrix_x, az = matrix_z;
-    Eigen::SparseMatrix<double> coarse = Eigen::SparseMatrix<double>(px.transpose()) * (ax * px);
-    coarse += Eigen::SparseMatrix<double>(pz.transpose()) * (az * pz);
-    coarse += space.coupling(basis);
+    CoarseBlocks blocks = diagonal_galerkin(matrix_x, matrix_z, basis);
+    space.coupling(basis, blocks);
+    const Eigen::SparseMatrix<double> coarse = coarse_matrix(basis, blocks);
     if (symmetric_) {
       ldlt_.compute(coarse);
       usable_ = ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 0.0;

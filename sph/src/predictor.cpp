@@ -187,8 +187,8 @@ LinearSolveReport ghosted_viscous_step(
       positions.row(static_cast<long>(a)) << points[a].x, points[a].y;
     CoupledCoarseSpace space;
     space.positions = &positions;
-    space.coupling = [&](const CoarseBasis& basis) {
-      return Eigen::SparseMatrix<double>(-dt * transpose.coarse_image(basis));
+    space.coupling = [&](const CoarseBasis& basis, CoarseBlocks& blocks) {
+      transpose.coarse_image(basis, -dt, blocks);
     };
     const CgReport solve = solve_block(separate_r ? &matrix_r : nullptr, matrix_z, coupling,
                                        !separate_r, rhs, solution, rtol, max_iterations, &space);

@@ -194,7 +194,8 @@ std::vector<TransposeStress::CoarseStress> TransposeStress::coarse_stress(
   return stresses;
 }
 
-Eigen::SparseMatrix<double> TransposeStress::coarse_image(const CoarseBasis& basis) const {
+void TransposeStress::coarse_image(const CoarseBasis& basis, double scale,
+                                   CoarseBlocks& blocks) const {
   const std::size_t n = fluid_count_;
   const int nc = basis.aggregates();
   const long nl = static_cast<long>(n);
@@ -202,29 +203,16 @@ Eigen::SparseMatrix<double> TransposeStress::coarse_image(const CoarseBasis& bas
 #pragma omp parallel for schedule(static)
   for (long ic = 0; ic < nl; ++ic)
     stress[static_cast<std::size_t>(ic)] = coarse_stress(static_cast<std::size_t>(ic), basis);
-  // Members of every aggregate (counting sort): the coarse rows of aggregate I are sums over them.
-  std::vector<std::size_t> first(static_cast<std::size_t>(nc) + 1, 0), member(n);
-  for (std::size_t a = 0; a < n; ++a) ++first[static_cast<std::size_t>(basis.aggregate[a]) + 1];
-  for (int j = 0; j < nc; ++j) first[j + 1] += first[j];
-  {
-    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-    for (std::size_t a = 0; a < n; ++a)
-      member[fill[static_cast<std::size_t>(basis.aggregate[a])]++] = a;
-  }
+  std::vector<std::size_t> first, member;
+  aggregate_members(basis, first, member);
   // Pass 2 per aggregate I and member a: (T phi_J,m')_a for every basis function reaching a,
   // projected on the basis functions phi_I,m of a into the 4 x 4 block (I, J).
-  struct Block {
-    int aggregate;
-    std::array<double, 16> value;  // [m][m']
-  };
   struct Image {
     int aggregate;
     std::array<Vec2, 4> value;  // (T phi_J,m')_a
   };
-  std::vector<std::vector<Block>> rows(static_cast<std::size_t>(nc));
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < nc; ++i) {
-    std::vector<Block>& blocks = rows[static_cast<std::size_t>(i)];
     std::vector<Image> image;
     for (std::size_t k = first[i]; k < first[i + 1]; ++k) {
       const std::size_t a = member[k];
@@ -250,26 +238,15 @@ Eigen::SparseMatrix<double> TransposeStress::coarse_image(const CoarseBasis& bas
       }
       for (const CoarseStress& e : stress[a]) add(e, weight_sum, false, true);
       for (const Image& t : image) {
-        Block& block = entry_of(blocks, t.aggregate);
+        std::array<double, 16>& block = coarse_block(blocks, i, t.aggregate);
         for (int m = 0; m < basis.modes(i); ++m) {
-          const Vec2 phi = basis_value(basis, a, m);
+          const Vec2 phi = scale * basis_value(basis, a, m);
           for (int mp = 0; mp < basis.modes(t.aggregate); ++mp)
-            block.value[4 * m + mp] += phi.x * t.value[mp].x + phi.y * t.value[mp].y;
+            block[4 * m + mp] += phi.x * t.value[mp].x + phi.y * t.value[mp].y;
         }
       }
     }
   }
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int i = 0; i < nc; ++i)
-    for (const Block& block : rows[static_cast<std::size_t>(i)])
-      for (int m = 0; m < basis.modes(i); ++m)
-        for (int mp = 0; mp < basis.modes(block.aggregate); ++mp)
-          entries.emplace_back(static_cast<int>(basis.first[i] + m),
-                               static_cast<int>(basis.first[block.aggregate] + mp),
-                               block.value[4 * m + mp]);
-  Eigen::SparseMatrix<double> coarse(basis.columns(), basis.columns());
-  coarse.setFromTriplets(entries.begin(), entries.end());
-  return coarse;
 }
 
 }  // namespace runout::sph

@@ -116,9 +116,12 @@ TEST(CoupledPreconditioner, CoarseImageOfTEqualsProbing) {
     const Eigen::MatrixXd x = positions_of(b);
     const CoarseBasis basis = coupled_coarse_basis(morris_matrix(b, kernel, 1e-3), &x);
     ASSERT_GT(basis.columns(), 3L * basis.aggregates());  // rotations and dilatations present
-    const Eigen::MatrixXd direct = Eigen::MatrixXd(t.coarse_image(basis));
-    const Eigen::MatrixXd probed = Eigen::MatrixXd(
-        probed_coarse_coupling(apply_of(t), static_cast<long>(b.fluid_count))(basis));
+    CoarseBlocks direct_blocks(static_cast<std::size_t>(basis.aggregates())),
+        probed_blocks(direct_blocks);
+    t.coarse_image(basis, 1.0, direct_blocks);
+    probed_coarse_coupling(apply_of(t), static_cast<long>(b.fluid_count))(basis, probed_blocks);
+    const Eigen::MatrixXd direct = Eigen::MatrixXd(coarse_matrix(basis, direct_blocks));
+    const Eigen::MatrixXd probed = Eigen::MatrixXd(coarse_matrix(basis, probed_blocks));
     ASSERT_GT(probed.norm(), 0.0);
     EXPECT_LT((direct - probed).norm(), 1e-12 * probed.norm()) << "axisymmetric " << axisymmetric;
   }
@@ -174,8 +177,8 @@ TEST(CoupledPreconditioner, StiffDeviatoricSystemNeedsFewerIterations) {
   const Eigen::MatrixXd x = positions_of(b);
   CoupledCoarseSpace space;
   space.positions = &x;
-  space.coupling = [&](const CoarseBasis& basis) {
-    return Eigen::SparseMatrix<double>(-dt * t.coarse_image(basis));
+  space.coupling = [&](const CoarseBasis& basis, CoarseBlocks& blocks) {
+    t.coarse_image(basis, -dt, blocks);
   };
   const double rtol = 1e-8;
   Eigen::MatrixXd old_solution = Eigen::MatrixXd::Zero(n, 2), new_solution = old_solution;

@@ -21,6 +21,7 @@
 
 #include <Eigen/SparseCore>
 #include <array>
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -95,8 +96,21 @@ struct CoarseBasis {
 // That basis on the aggregates of `matrix` (solve_spd's aggregation); without positions (n x 2),
 // the constants only.
 CoarseBasis coupled_coarse_basis(const RowMajorSparse& matrix, const Eigen::MatrixXd* positions);
-// The coarse image P2^T C P2 (N x N) of the coupling C.
-using CoarseCoupling = std::function<Eigen::SparseMatrix<double>(const CoarseBasis&)>;
+// The members of every aggregate J, member[first[J] .. first[J + 1]) in ascending order.
+void aggregate_members(const CoarseBasis& basis, std::vector<std::size_t>& first,
+                       std::vector<std::size_t>& member);
+// A coarse matrix P2^T K P2 by aggregate blocks: rows[I] lists the blocks (J, value) with the entry
+// (first[I] + m, first[J] + m') at value[4 m + m'].
+struct CoarseBlock {
+  int aggregate = 0;
+  std::array<double, 16> value{};
+};
+using CoarseBlocks = std::vector<std::vector<CoarseBlock>>;
+// The block (i, j), appended (zero) if absent.
+std::array<double, 16>& coarse_block(CoarseBlocks& blocks, int i, int j);
+Eigen::SparseMatrix<double> coarse_matrix(const CoarseBasis& basis, const CoarseBlocks& blocks);
+// Adds the coarse image P2^T C P2 of the coupling C to the blocks.
+using CoarseCoupling = std::function<void(const CoarseBasis&, CoarseBlocks&)>;
 struct CoupledCoarseSpace {
   const Eigen::MatrixXd* positions = nullptr;  // n x 2
   CoarseCoupling coupling;

@@ -65,7 +65,8 @@ class TransposeStress {
   // (aggregation_cg.hpp): the two passes of apply run on the basis functions of every aggregate
   // that reaches a particle, at the cost of about as many applications of T as basis functions
   // per aggregate, instead of the 2N applications of probing.
-  Eigen::SparseMatrix<double> coarse_image(const CoarseBasis& basis) const;
+  // Adds scale P2^T T P2 to `blocks`.
+  void coarse_image(const CoarseBasis& basis, double scale, CoarseBlocks& blocks) const;
 
  private:
   const NeighbourList& neighbours_;
