@@ -43,6 +43,9 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
       divergence_weight_[k] = mass * g;
     }
   }
+  adjoint_form_ = !layout.axisymmetric && layout.ghost_count == 0 &&
+                  std::all_of(planar_mass.begin(), planar_mass.begin() + static_cast<long>(n),
+                              [&](double m) { return m == planar_mass[0]; });
   point_velocity_.assign(real_count, Vec2{});
   point_stress_.assign(real_count, Tensor2{});  // dummies keep S = 0
   if (layout.axisymmetric) {
@@ -182,6 +185,7 @@ std::vector<TransposeStress::CoarseStress> TransposeStress::coarse_stress(
   for (std::size_t e = 0; e < gradients.size(); ++e) {
     const int j = gradients[e].aggregate;
     stresses[e].aggregate = j;
+    stresses[e].gradient = gradients[e].g;
     for (int m = 0; m < basis.modes(j); ++m) {
       const double phi = axisymmetric && j == own ? basis_value(basis, c, m).x / radius_[c] : 0.0;
       const Tensor2& g = gradients[e].g[m];
@@ -197,12 +201,46 @@ std::vector<TransposeStress::CoarseStress> TransposeStress::coarse_stress(
 void TransposeStress::coarse_image(const CoarseBasis& basis, double scale,
                                    CoarseBlocks& blocks) const {
   const std::size_t n = fluid_count_;
-  const int nc = basis.aggregates();
   const long nl = static_cast<long>(n);
   std::vector<std::vector<CoarseStress>> stress(n);
 #pragma omp parallel for schedule(static)
   for (long ic = 0; ic < nl; ++ic)
     stress[static_cast<std::size_t>(ic)] = coarse_stress(static_cast<std::size_t>(ic), basis);
+  if (adjoint_form_) adjoint_image(stress, basis, scale, blocks);
+  else divergence_image(basis, stress, scale, blocks);
+}
+
+// With equal fluid masses the swap of a and b in pass 2 (mu_b (S_a + S_b) . grad_a W_ab, the
+// dummies' S = 0 and their v = 0 alike on both sides) gives, for any u and v,
+//   sum_a u_a . (T v)_a = -sum_c rho_c (S_T(v)_c / rho_c^2) : g(u)_c,
+// the pairing of pass 1's gradient g(u) with the stress of v (the header's adjointness): the
+// block (I, J) is summed over the particles c that both reach, without pass 2.
+void TransposeStress::adjoint_image(const std::vector<std::vector<CoarseStress>>& stress,
+                                    const CoarseBasis& basis, double scale,
+                                    CoarseBlocks& blocks) const {
+  for (std::size_t c = 0; c < fluid_count_; ++c) {
+    const double weight = -scale / inverse_density_[c];
+    for (const CoarseStress& test : stress[c]) {
+      const int i = test.aggregate;
+      for (const CoarseStress& trial : stress[c]) {
+        std::array<double, 16>& block = coarse_block(blocks, i, trial.aggregate);
+        for (int m = 0; m < basis.modes(i); ++m) {
+          const Tensor2& g = test.gradient[m];
+          for (int mp = 0; mp < basis.modes(trial.aggregate); ++mp) {
+            const Tensor2& t = trial.stress[mp];
+            block[4 * m + mp] += weight * (g.xx * t.xx + g.xy * t.xy + g.yx * t.yx + g.yy * t.yy);
+          }
+        }
+      }
+    }
+  }
+}
+
+void TransposeStress::divergence_image(const CoarseBasis& basis,
+                                       const std::vector<std::vector<CoarseStress>>& stress,
+                                       double scale, CoarseBlocks& blocks) const {
+  const std::size_t n = fluid_count_;
+  const int nc = basis.aggregates();
   std::vector<std::size_t> first, member;
   aggregate_members(basis, first, member);
   // Pass 2 per aggregate I and member a: (T phi_J,m')_a for every basis function reaching a,

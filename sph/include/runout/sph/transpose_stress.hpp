@@ -90,10 +90,18 @@ class TransposeStress {
   // aggregate at a particle.
   struct CoarseStress {
     int aggregate;
+    std::array<Tensor2, 4> gradient;  // g_ij = d_j v_i, as in apply
     std::array<Tensor2, 4> stress;
     std::array<Vec2, 4> extra;
   };
   std::vector<CoarseStress> coarse_stress(std::size_t c, const CoarseBasis& basis) const;
+  void divergence_image(const CoarseBasis& basis,
+                        const std::vector<std::vector<CoarseStress>>& stress, double scale,
+                        CoarseBlocks& blocks) const;
+  void adjoint_image(const std::vector<std::vector<CoarseStress>>& stress, const CoarseBasis& basis,
+                     double scale, CoarseBlocks& blocks) const;
+  // All fluid masses equal, no ghosts, planar: T = -G^* rho S G in the Euclidean inner product.
+  bool adjoint_form_ = false;
 };
 
 }  // namespace runout::sph
