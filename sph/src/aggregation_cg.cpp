@@ -456,6 +456,7 @@ CoarseBlocks diagonal_galerkin(const RowMajorSparse& matrix_x, const RowMajorSpa
          k < first[static_cast<std::size_t>(i) + 1]; ++k) {
       const auto a = static_cast<long>(member[k]);
       sums.clear();
+      // Component 0 (x), 1 (y) or -1 (both, matrix_x = matrix_z).
       auto add = [&](const RowMajorSparse& matrix, int component) {
         for (RowMajorSparse::InnerIterator it(matrix, a); it; ++it) {
           const auto b = static_cast<std::size_t>(it.col());
@@ -467,13 +468,19 @@ CoarseBlocks diagonal_galerkin(const RowMajorSparse& matrix_x, const RowMajorSpa
             sums.push_back(RowSum{j, {}});
             sum = &sums.back();
           }
+          const auto& phi = basis.value[b];
           for (int mp = 0; mp < basis.modes(j); ++mp)
-            sum->value[static_cast<std::size_t>(2 * mp + component)] +=
-                it.value() * basis.value[b][static_cast<std::size_t>(2 * mp + component)];
+            for (int c = std::max(component, 0); c <= (component < 0 ? 1 : component); ++c)
+              sum->value[static_cast<std::size_t>(2 * mp + c)] +=
+                  it.value() * phi[static_cast<std::size_t>(2 * mp + c)];
         }
       };
-      add(matrix_x, 0);
-      add(matrix_z, 1);
+      if (&matrix_x == &matrix_z) {
+        add(matrix_z, -1);  // one matrix for both components
+      } else {
+        add(matrix_x, 0);
+        add(matrix_z, 1);
+      }
       const auto& phi = basis.value[static_cast<std::size_t>(a)];
       for (const RowSum& s : sums) {
         std::array<double, 16>& block = coarse_block(blocks, i, s.aggregate);
@@ -497,12 +504,10 @@ class CoupledCoarse {
   CoupledCoarse(const RowMajorSparse& matrix_x, const RowMajorSparse& matrix_z,
                 const CoupledCoarseSpace& space, bool symmetric)
       : symmetric_(symmetric) {
-    const CoarseBasis basis = coupled_coarse_basis(matrix_z, space.positions);
-    prolongation_ = basis.prolongation();
-    restriction_ = prolongation_.transpose();
-    CoarseBlocks blocks = diagonal_galerkin(matrix_x, matrix_z, basis);
-    space.coupling(basis, blocks);
-    const Eigen::SparseMatrix<double> coarse = coarse_matrix(basis, blocks);
+    basis_ = coupled_coarse_basis(matrix_z, space.positions);
+    CoarseBlocks blocks = diagonal_galerkin(matrix_x, matrix_z, basis_);
+    space.coupling(basis_, blocks);
+    const Eigen::SparseMatrix<double> coarse = coarse_matrix(basis_, blocks);
     if (symmetric_) {
       ldlt_.compute(coarse);
       usable_ = ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 0.0;
@@ -517,19 +522,33 @@ class CoupledCoarse {
   // z += P2 A2_c^-1 P2^T r.
   void add_correction(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
     const long n = r.rows();
-    Eigen::VectorXd stacked(2 * n);
-    stacked << r.col(0), r.col(1);
-    const Eigen::VectorXd restricted = restriction_ * stacked;
+    Eigen::VectorXd restricted = Eigen::VectorXd::Zero(basis_.columns());
+    for (long i = 0; i < n; ++i) {
+      const auto node = static_cast<std::size_t>(i);
+      const int j = basis_.aggregate[node];
+      const auto& phi = basis_.value[node];
+      for (int m = 0; m < basis_.modes(j); ++m)
+        restricted[basis_.first[static_cast<std::size_t>(j)] + m] +=
+            phi[static_cast<std::size_t>(2 * m)] * r(i, 0) +
+            phi[static_cast<std::size_t>(2 * m + 1)] * r(i, 1);
+    }
     const Eigen::VectorXd correction = symmetric_ ? Eigen::VectorXd(ldlt_.solve(restricted))
                                                   : Eigen::VectorXd(lu_.solve(restricted));
-    const Eigen::VectorXd fine = prolongation_ * correction;
-    z.col(0) += fine.head(n);
-    z.col(1) += fine.tail(n);
+    for (long i = 0; i < n; ++i) {
+      const auto node = static_cast<std::size_t>(i);
+      const int j = basis_.aggregate[node];
+      const auto& phi = basis_.value[node];
+      for (int m = 0; m < basis_.modes(j); ++m) {
+        const double c = correction[basis_.first[static_cast<std::size_t>(j)] + m];
+        z(i, 0) += phi[static_cast<std::size_t>(2 * m)] * c;
+        z(i, 1) += phi[static_cast<std::size_t>(2 * m + 1)] * c;
+      }
+    }
   }
 
  private:
   bool symmetric_;
-  Eigen::SparseMatrix<double> prolongation_, restriction_;
+  CoarseBasis basis_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
   bool usable_ = false;
