@@ -147,24 +147,21 @@ Vec2 basis_value(const CoarseBasis& basis, std::size_t i, int m) {
 
 }  // namespace
 
-// Pass 1 of apply for the basis functions reaching particle c: their S_T / rho^2, extra terms.
-std::vector<TransposeStress::CoarseStress> TransposeStress::coarse_stress(
-    std::size_t c, const CoarseBasis& basis) const {
-  struct Gradient {
-    int aggregate;
-    std::array<Tensor2, 4> g;  // g_ij = d_j v_i as in apply: xx, xy = d_y v_x, yx = d_x v_y, yy
-    std::array<Vec2, 4> phi_gradient;
-  };
+// Pass 1 of apply for the basis functions reaching particle c: their gradients, S_T / rho^2 and
+// extra terms, into `stresses` (cleared; its capacity is reused).
+void TransposeStress::coarse_stress(std::size_t c, const CoarseBasis& basis,
+                                    std::vector<CoarseStress>& stresses) const {
   const bool axisymmetric = !radius_.empty();
-  std::vector<Gradient> gradients;
-  gradients.reserve(8);
+  stresses.clear();
+  // g_ij = d_j v_i as in apply (xx, xy = d_y v_x, yx = d_x v_y, yy) and grad phi, in `extra`.
   auto add = [&](std::size_t node, Vec2 w, double sign, double inverse_radius) {
     const int j = basis.aggregate[node];
-    Gradient& e = entry_of(gradients, j);
+    CoarseStress& e = entry_of(stresses, j);
     for (int m = 0; m < basis.modes(j); ++m) {
       const Vec2 v = basis_value(basis, node, m);
-      e.g[m] = e.g[m] + Tensor2{sign * v.x * w.x, sign * v.x * w.y, v.y * w.x, v.y * w.y};
-      if (axisymmetric) e.phi_gradient[m] += (v.x * inverse_radius) * w;
+      e.gradient[m] =
+          e.gradient[m] + Tensor2{sign * v.x * w.x, sign * v.x * w.y, v.y * w.x, v.y * w.y};
+      if (axisymmetric) e.extra[m] += (v.x * inverse_radius) * w;
     }
   };
   Vec2 weight_sum{};
@@ -181,33 +178,31 @@ std::vector<TransposeStress::CoarseStress> TransposeStress::coarse_stress(
   add(c, -1.0 * weight_sum, 1.0, axisymmetric ? 1.0 / radius_[c] : 0.0);
   const double eta = viscosity_[c];
   const int own = basis.aggregate[c];
-  std::vector<CoarseStress> stresses(gradients.size());
-  for (std::size_t e = 0; e < gradients.size(); ++e) {
-    const int j = gradients[e].aggregate;
-    stresses[e].aggregate = j;
-    stresses[e].gradient = gradients[e].g;
-    for (int m = 0; m < basis.modes(j); ++m) {
-      const double phi = axisymmetric && j == own ? basis_value(basis, c, m).x / radius_[c] : 0.0;
-      const Tensor2& g = gradients[e].g[m];
+  for (CoarseStress& e : stresses)
+    for (int m = 0; m < basis.modes(e.aggregate); ++m) {
+      const double phi =
+          axisymmetric && e.aggregate == own ? basis_value(basis, c, m).x / radius_[c] : 0.0;
+      const Tensor2& g = e.gradient[m];
       const double bulk = eta * (g.xx + g.yy + phi);
-      stresses[e].stress[m] = inverse_density2_[c] *
-                              Tensor2{eta * g.xx - bulk, eta * g.yx, eta * g.xy, eta * g.yy - bulk};
-      stresses[e].extra[m] = eta * gradients[e].phi_gradient[m];
+      e.stress[m] = inverse_density2_[c] *
+                    Tensor2{eta * g.xx - bulk, eta * g.yx, eta * g.xy, eta * g.yy - bulk};
+      e.extra[m] = eta * e.extra[m];
     }
-  }
-  return stresses;
 }
 
 void TransposeStress::coarse_image(const CoarseBasis& basis, double scale,
                                    CoarseBlocks& blocks) const {
+  if (adjoint_form_) {
+    adjoint_image(basis, scale, blocks);
+    return;
+  }
   const std::size_t n = fluid_count_;
   const long nl = static_cast<long>(n);
   std::vector<std::vector<CoarseStress>> stress(n);
 #pragma omp parallel for schedule(static)
   for (long ic = 0; ic < nl; ++ic)
-    stress[static_cast<std::size_t>(ic)] = coarse_stress(static_cast<std::size_t>(ic), basis);
-  if (adjoint_form_) adjoint_image(stress, basis, scale, blocks);
-  else divergence_image(basis, stress, scale, blocks);
+    coarse_stress(static_cast<std::size_t>(ic), basis, stress[static_cast<std::size_t>(ic)]);
+  divergence_image(basis, stress, scale, blocks);
 }
 
 // With equal fluid masses the swap of a and b in pass 2 (mu_b (S_a + S_b) . grad_a W_ab, the
@@ -215,14 +210,15 @@ void TransposeStress::coarse_image(const CoarseBasis& basis, double scale,
 //   sum_a u_a . (T v)_a = -sum_c rho_c (S_T(v)_c / rho_c^2) : g(u)_c,
 // the pairing of pass 1's gradient g(u) with the stress of v (the header's adjointness): the
 // block (I, J) is summed over the particles c that both reach, without pass 2.
-void TransposeStress::adjoint_image(const std::vector<std::vector<CoarseStress>>& stress,
-                                    const CoarseBasis& basis, double scale,
+void TransposeStress::adjoint_image(const CoarseBasis& basis, double scale,
                                     CoarseBlocks& blocks) const {
+  std::vector<CoarseStress> stress;  // of one particle at a time: no per-particle storage
   for (std::size_t c = 0; c < fluid_count_; ++c) {
+    coarse_stress(c, basis, stress);
     const double weight = -scale / inverse_density_[c];
-    for (const CoarseStress& test : stress[c]) {
+    for (const CoarseStress& test : stress) {
       const int i = test.aggregate;
-      for (const CoarseStress& trial : stress[c]) {
+      for (const CoarseStress& trial : stress) {
         std::array<double, 16>& block = coarse_block(blocks, i, trial.aggregate);
         for (int m = 0; m < basis.modes(i); ++m) {
           const Tensor2& g = test.gradient[m];

@@ -94,12 +94,12 @@ class TransposeStress {
     std::array<Tensor2, 4> stress;
     std::array<Vec2, 4> extra;
   };
-  std::vector<CoarseStress> coarse_stress(std::size_t c, const CoarseBasis& basis) const;
+  void coarse_stress(std::size_t c, const CoarseBasis& basis,
+                     std::vector<CoarseStress>& stresses) const;
   void divergence_image(const CoarseBasis& basis,
                         const std::vector<std::vector<CoarseStress>>& stress, double scale,
                         CoarseBlocks& blocks) const;
-  void adjoint_image(const std::vector<std::vector<CoarseStress>>& stress, const CoarseBasis& basis,
-                     double scale, CoarseBlocks& blocks) const;
+  void adjoint_image(const CoarseBasis& basis, double scale, CoarseBlocks& blocks) const;
   // All fluid masses equal, no ghosts, planar: T = -G^* rho S G in the Euclidean inner product.
   bool adjoint_form_ = false;
 };
