@@ -72,11 +72,12 @@ CgReport solve_general(const RowMajorSparse& matrix, const Eigen::VectorXd& rhs,
 // near-null space of div(2 eta D') where eta is large (a static zone moves rigidly), which the
 // piecewise constants of each component cannot represent: the coarse space of smoothed
 // aggregation for elasticity, whose near-null space is the rigid-body modes (Vaněk, Mandel &
-// Brezina 1996, Computing 56, §2; Saad 2003 §14.3 for the two-level additive form), here
+// Brezina 1996, Computing 56; Saad 2003 §14.3 for the two-level additive form), here
 // unsmoothed. The coarse image of C is `coarse_space->coupling` (TransposeStress::coarse_image);
 // P2^T K P2 is factorised by LDL^T (symmetric; used only if positive definite, otherwise the
 // per-column preconditioner) or LU. Measured on Group A a = 0.6 (doc/numerics.md §1.11): 91 -> 34
-// block iterations a step at dx = 1 mm; constants alone in P2 (with C) leave it at 49 of 50 at 2 mm.
+// block iterations a step at dx = 1 mm, 50 -> 31 at 2 mm; constants alone in P2 (with C) give 49,
+// constants with the rotation or the dilatation alone 51: both are needed.
 using BlockOperator = std::function<void(const Eigen::MatrixXd&, Eigen::MatrixXd&)>;
 // The coarse space P2 of the coupled preconditioner (above): every node in one aggregate J, whose
 // basis functions are columns first[J] .. first[J + 1] of P2 (2n x N: rows [0, n) the x or r,

@@ -32,7 +32,8 @@
 // exactly zero for v_r proportional to r, where the difference of two gradients divided by r
 // would leave the kernel's discretisation error amplified by 1/r next to the axis.
 // Gradients are evaluated once per step (frozen positions, eta and rho: the same linearisation
-// as the Morris part) and the operator is applied matrix-free inside the Krylov solve.
+// as the Morris part) and the operator is applied matrix-free inside the Krylov solve; its coarse
+// image P2^T T P2 (coarse_image) enters the coupled preconditioner of aggregation_cg.hpp.
 
 #include <array>
 #include <cstddef>
