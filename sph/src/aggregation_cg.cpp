@@ -4,6 +4,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -88,6 +89,42 @@ void multiply(const RowMajorSparse& matrix, const Eigen::MatrixXd& x, Eigen::Mat
   }
 }
 
+// Adds the entries of A_c = P^T A P, shifted by `offset` in rows and columns, to `entries`:
+// (A_c)_IJ = sum over i in I, j in J of a_ij, summed row by row of A_c (members of I listed by a
+// counting sort) into a dense accumulator.
+void galerkin_entries(const RowMajorSparse& matrix, const std::vector<int>& aggregate, int count,
+                      int offset, std::vector<Eigen::Triplet<double>>& entries) {
+  const std::size_t n = aggregate.size(), nc = static_cast<std::size_t>(count);
+  std::vector<std::size_t> first(nc + 1, 0), member(n);
+  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(aggregate[i]) + 1];
+  for (std::size_t c = 0; c < nc; ++c) first[c + 1] += first[c];
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) member[fill[static_cast<std::size_t>(aggregate[i])]++] = i;
+  }
+  std::vector<double> accumulator(nc, 0.0);
+  std::vector<int> touched;
+  std::vector<char> seen(nc, 0);
+  for (std::size_t c = 0; c < nc; ++c) {
+    for (std::size_t k = first[c]; k < first[c + 1]; ++k)
+      for (RowMajorSparse::InnerIterator it(matrix, static_cast<long>(member[k])); it; ++it) {
+        const int col = aggregate[static_cast<std::size_t>(it.col())];
+        if (!seen[static_cast<std::size_t>(col)]) {
+          seen[static_cast<std::size_t>(col)] = 1;
+          touched.push_back(col);
+        }
+        accumulator[static_cast<std::size_t>(col)] += it.value();
+      }
+    for (int col : touched) {
+      entries.emplace_back(static_cast<int>(c) + offset, col + offset,
+                           accumulator[static_cast<std::size_t>(col)]);
+      accumulator[static_cast<std::size_t>(col)] = 0.0;
+      seen[static_cast<std::size_t>(col)] = 0;
+    }
+    touched.clear();
+  }
+}
+
 // CoarseFactor: SimplicialLDLT for the SPD systems, SparseLU for the general ones (A_c = P^T A P
 // is then as non-symmetric as A).
 template <class CoarseFactor>
@@ -97,38 +134,8 @@ class TwoLevel {
       : inverse_diagonal_(matrix.diagonal().cwiseInverse()) {
     if (!coarse) return;
     aggregate_ = aggregate_nodes(matrix, coarse_size_);
-    // A_c = P^T A P: (A_c)_IJ = sum over i in I, j in J of a_ij, summed row by row of A_c
-    // (members of I listed by a counting sort) into a dense accumulator.
-    const std::size_t n = aggregate_.size(), nc = static_cast<std::size_t>(coarse_size_);
-    std::vector<std::size_t> first(nc + 1, 0), member(n);
-    for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(aggregate_[i]) + 1];
-    for (std::size_t c = 0; c < nc; ++c) first[c + 1] += first[c];
-    {
-      std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-      for (std::size_t i = 0; i < n; ++i)
-        member[fill[static_cast<std::size_t>(aggregate_[i])]++] = i;
-    }
     std::vector<Eigen::Triplet<double>> entries;
-    std::vector<double> accumulator(nc, 0.0);
-    std::vector<int> touched;
-    std::vector<char> seen(nc, 0);
-    for (std::size_t c = 0; c < nc; ++c) {
-      for (std::size_t k = first[c]; k < first[c + 1]; ++k)
-        for (RowMajorSparse::InnerIterator it(matrix, static_cast<long>(member[k])); it; ++it) {
-          const int col = aggregate_[static_cast<std::size_t>(it.col())];
-          if (!seen[static_cast<std::size_t>(col)]) {
-            seen[static_cast<std::size_t>(col)] = 1;
-            touched.push_back(col);
-          }
-          accumulator[static_cast<std::size_t>(col)] += it.value();
-        }
-      for (int col : touched) {
-        entries.emplace_back(static_cast<int>(c), col, accumulator[static_cast<std::size_t>(col)]);
-        accumulator[static_cast<std::size_t>(col)] = 0.0;
-        seen[static_cast<std::size_t>(col)] = 0;
-      }
-      touched.clear();
-    }
+    galerkin_entries(matrix, aggregate_, coarse_size_, 0, entries);
     Eigen::SparseMatrix<double> coarse_matrix(coarse_size_, coarse_size_);
     coarse_matrix.setFromTriplets(entries.begin(), entries.end());
     factor_.compute(coarse_matrix);
@@ -292,17 +299,280 @@ CgReport solve_general(const RowMajorSparse& matrix, const Eigen::VectorXd& rhs,
   return report;
 }
 
+Eigen::SparseMatrix<double> CoarseBasis::prolongation() const {
+  const long n = static_cast<long>(aggregate.size());
+  std::vector<Eigen::Triplet<double>> entries;
+  for (long i = 0; i < n; ++i) {
+    const int j = aggregate[static_cast<std::size_t>(i)];
+    for (int m = 0; m < modes(j); ++m) {
+      const auto& v = value[static_cast<std::size_t>(i)];
+      if (v[2 * m] != 0.0) entries.emplace_back(i, first[j] + m, v[2 * m]);
+      if (v[2 * m + 1] != 0.0) entries.emplace_back(n + i, first[j] + m, v[2 * m + 1]);
+    }
+  }
+  Eigen::SparseMatrix<double> p(2 * n, columns());
+  p.setFromTriplets(entries.begin(), entries.end());
+  return p;
+}
+
+void aggregate_members(const CoarseBasis& basis, std::vector<std::size_t>& first,
+                       std::vector<std::size_t>& member) {
+  const std::size_t n = basis.aggregate.size();
+  const auto nc = static_cast<std::size_t>(basis.aggregates());
+  first.assign(nc + 1, 0);
+  member.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(basis.aggregate[i]) + 1];
+  for (std::size_t j = 0; j < nc; ++j) first[j + 1] += first[j];
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    member[fill[static_cast<std::size_t>(basis.aggregate[i])]++] = i;
+}
+
+std::array<double, 16>& coarse_block(CoarseBlocks& blocks, int i, int j) {
+  std::vector<CoarseBlock>& row = blocks[static_cast<std::size_t>(i)];
+  for (CoarseBlock& block : row)
+    if (block.aggregate == j) return block.value;
+  row.push_back(CoarseBlock{j, {}});
+  return row.back().value;
+}
+
+Eigen::SparseMatrix<double> coarse_matrix(const CoarseBasis& basis, const CoarseBlocks& blocks) {
+  // Row by row in ascending column order (blocks sorted by aggregate), then column-major.
+  const long columns = basis.columns();
+  Eigen::SparseMatrix<double, Eigen::RowMajor> rows(columns, columns);
+  std::size_t nonzeros = 0;
+  for (int i = 0; i < basis.aggregates(); ++i)
+    for (const CoarseBlock& block : blocks[static_cast<std::size_t>(i)])
+      nonzeros += static_cast<std::size_t>(basis.modes(i) * basis.modes(block.aggregate));
+  rows.reserve(static_cast<long>(nonzeros));
+  std::vector<const CoarseBlock*> sorted;
+  for (int i = 0; i < basis.aggregates(); ++i) {
+    sorted.clear();
+    for (const CoarseBlock& block : blocks[static_cast<std::size_t>(i)]) sorted.push_back(&block);
+    std::sort(sorted.begin(), sorted.end(), [](const CoarseBlock* x, const CoarseBlock* y) {
+      return x->aggregate < y->aggregate;
+    });
+    for (int m = 0; m < basis.modes(i); ++m) {
+      const long row = basis.first[static_cast<std::size_t>(i)] + m;
+      rows.startVec(row);
+      for (const CoarseBlock* block : sorted)
+        for (int mp = 0; mp < basis.modes(block->aggregate); ++mp)
+          rows.insertBack(row, basis.first[static_cast<std::size_t>(block->aggregate)] + mp) =
+              block->value[static_cast<std::size_t>(4 * m + mp)];
+    }
+  }
+  rows.finalize();
+  return Eigen::SparseMatrix<double>(rows);
+}
+
+CoarseCoupling probed_coarse_coupling(const BlockOperator& coupling, long rows) {
+  return [coupling, rows](const CoarseBasis& basis, CoarseBlocks& blocks) {
+    const Eigen::SparseMatrix<double> prolongation = basis.prolongation();
+    const Eigen::SparseMatrix<double> restriction = prolongation.transpose();
+    // Aggregate and mode of every coarse column.
+    std::vector<int> owner(static_cast<std::size_t>(basis.columns())), mode(owner.size());
+    for (int j = 0; j < basis.aggregates(); ++j)
+      for (int m = 0; m < basis.modes(j); ++m) {
+        owner[static_cast<std::size_t>(basis.first[static_cast<std::size_t>(j)] + m)] = j;
+        mode[static_cast<std::size_t>(basis.first[static_cast<std::size_t>(j)] + m)] = m;
+      }
+    Eigen::MatrixXd fine(rows, 2), image(rows, 2);
+    Eigen::VectorXd stacked(2 * rows);
+    for (long column = 0; column < basis.columns(); ++column) {
+      const Eigen::VectorXd p = prolongation.col(column);
+      fine.col(0) = p.head(rows);
+      fine.col(1) = p.tail(rows);
+      image.setZero();
+      coupling(fine, image);
+      stacked << image.col(0), image.col(1);
+      const Eigen::VectorXd coarse = restriction * stacked;
+      for (long row = 0; row < basis.columns(); ++row) {
+        if (coarse[row] == 0.0) continue;
+        const auto r = static_cast<std::size_t>(row), c = static_cast<std::size_t>(column);
+        coarse_block(blocks, owner[r], owner[c])[static_cast<std::size_t>(4 * mode[r] + mode[c])] +=
+            coarse[row];
+      }
+    }
+  };
+}
+
+CoarseBasis coupled_coarse_basis(const RowMajorSparse& matrix, const Eigen::MatrixXd* positions) {
+  CoarseBasis basis;
+  int count = 0;
+  basis.aggregate = aggregate_nodes(matrix, count);
+  const std::size_t n = basis.aggregate.size(), nc = static_cast<std::size_t>(count);
+  std::vector<double> cx(nc, 0.0), cy(nc, 0.0), radius(nc, 0.0);
+  std::vector<int> size(nc, 0);
+  if (positions) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto j = static_cast<std::size_t>(basis.aggregate[i]);
+      cx[j] += (*positions)(static_cast<long>(i), 0);
+      cy[j] += (*positions)(static_cast<long>(i), 1);
+      ++size[j];
+    }
+    for (std::size_t j = 0; j < nc; ++j) cx[j] /= size[j], cy[j] /= size[j];
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto j = static_cast<std::size_t>(basis.aggregate[i]);
+      const double dx = (*positions)(static_cast<long>(i), 0) - cx[j];
+      const double dy = (*positions)(static_cast<long>(i), 1) - cy[j];
+      radius[j] += dx * dx + dy * dy;
+    }
+    for (std::size_t j = 0; j < nc; ++j) radius[j] = std::sqrt(radius[j] / size[j]);
+  }
+  basis.first.assign(nc + 1, 0);
+  for (std::size_t j = 0; j < nc; ++j)
+    basis.first[j + 1] = basis.first[j] + (radius[j] > 0.0 ? 4 : 2);
+  basis.value.assign(n, {1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto j = static_cast<std::size_t>(basis.aggregate[i]);
+    if (radius[j] == 0.0) continue;
+    const double dx = ((*positions)(static_cast<long>(i), 0) - cx[j]) / radius[j];
+    const double dy = ((*positions)(static_cast<long>(i), 1) - cy[j]) / radius[j];
+    auto& v = basis.value[i];
+    v[4] = -dy, v[5] = dx;  // rotation
+    v[6] = dx, v[7] = dy;   // dilatation
+  }
+  return basis;
+}
+
 namespace {
+
+// P2^T blockdiag(A_x, A_z) P2 by blocks: per aggregate I and member a, each row of A_x and A_z
+// summed against the basis functions per aggregate J of its columns, then against those of a.
+CoarseBlocks diagonal_galerkin(const RowMajorSparse& matrix_x, const RowMajorSparse& matrix_z,
+                               const CoarseBasis& basis) {
+  struct RowSum {
+    int aggregate;
+    std::array<double, 8> value;  // sum_b a_ab phi_m'(b), x (A_x) and y (A_z) per mode m'
+  };
+  std::vector<std::size_t> first, member;
+  aggregate_members(basis, first, member);
+  CoarseBlocks blocks(static_cast<std::size_t>(basis.aggregates()));
+  const int nc = basis.aggregates();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nc; ++i) {
+    std::vector<RowSum> sums;
+    for (std::size_t k = first[static_cast<std::size_t>(i)];
+         k < first[static_cast<std::size_t>(i) + 1]; ++k) {
+      const auto a = static_cast<long>(member[k]);
+      sums.clear();
+      // Component 0 (x), 1 (y) or -1 (both, matrix_x = matrix_z).
+      auto add = [&](const RowMajorSparse& matrix, int component) {
+        for (RowMajorSparse::InnerIterator it(matrix, a); it; ++it) {
+          const auto b = static_cast<std::size_t>(it.col());
+          const int j = basis.aggregate[b];
+          RowSum* sum = nullptr;
+          for (RowSum& s : sums)
+            if (s.aggregate == j) sum = &s;
+          if (!sum) {
+            sums.push_back(RowSum{j, {}});
+            sum = &sums.back();
+          }
+          const auto& phi = basis.value[b];
+          for (int mp = 0; mp < basis.modes(j); ++mp)
+            for (int c = std::max(component, 0); c <= (component < 0 ? 1 : component); ++c)
+              sum->value[static_cast<std::size_t>(2 * mp + c)] +=
+                  it.value() * phi[static_cast<std::size_t>(2 * mp + c)];
+        }
+      };
+      if (&matrix_x == &matrix_z) {
+        add(matrix_z, -1);  // one matrix for both components
+      } else {
+        add(matrix_x, 0);
+        add(matrix_z, 1);
+      }
+      const auto& phi = basis.value[static_cast<std::size_t>(a)];
+      for (const RowSum& s : sums) {
+        std::array<double, 16>& block = coarse_block(blocks, i, s.aggregate);
+        for (int m = 0; m < basis.modes(i); ++m)
+          for (int mp = 0; mp < basis.modes(s.aggregate); ++mp)
+            block[static_cast<std::size_t>(4 * m + mp)] +=
+                phi[static_cast<std::size_t>(2 * m)] * s.value[static_cast<std::size_t>(2 * mp)] +
+                phi[static_cast<std::size_t>(2 * m + 1)] *
+                    s.value[static_cast<std::size_t>(2 * mp + 1)];
+      }
+    }
+  }
+  return blocks;
+}
+
+// The coarse level of the coupled preconditioner: A2_c = P2^T (blockdiag(A_x, A_z) + C) P2, the
+// aggregates those of A_z (A_x has the same graph), factorised by LDL^T when the system is
+// symmetric (usable only if the factor's D is positive: A2_c SPD) and by LU otherwise.
+class CoupledCoarse {
+ public:
+  CoupledCoarse(const RowMajorSparse& matrix_x, const RowMajorSparse& matrix_z,
+                const CoupledCoarseSpace& space, bool symmetric)
+      : symmetric_(symmetric) {
+    basis_ = coupled_coarse_basis(matrix_z, space.positions);
+    CoarseBlocks blocks = diagonal_galerkin(matrix_x, matrix_z, basis_);
+    space.coupling(basis_, blocks);
+    const Eigen::SparseMatrix<double> coarse = coarse_matrix(basis_, blocks);
+    if (symmetric_) {
+      ldlt_.compute(coarse);
+      usable_ = ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 0.0;
+    } else {
+      lu_.compute(coarse);
+      usable_ = lu_.info() == Eigen::Success;
+    }
+  }
+
+  bool usable() const { return usable_; }
+
+  // z += P2 A2_c^-1 P2^T r.
+  void add_correction(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
+    const long n = r.rows();
+    Eigen::VectorXd restricted = Eigen::VectorXd::Zero(basis_.columns());
+    for (long i = 0; i < n; ++i) {
+      const auto node = static_cast<std::size_t>(i);
+      const int j = basis_.aggregate[node];
+      const auto& phi = basis_.value[node];
+      for (int m = 0; m < basis_.modes(j); ++m)
+        restricted[basis_.first[static_cast<std::size_t>(j)] + m] +=
+            phi[static_cast<std::size_t>(2 * m)] * r(i, 0) +
+            phi[static_cast<std::size_t>(2 * m + 1)] * r(i, 1);
+    }
+    const Eigen::VectorXd correction = symmetric_ ? Eigen::VectorXd(ldlt_.solve(restricted))
+                                                  : Eigen::VectorXd(lu_.solve(restricted));
+    for (long i = 0; i < n; ++i) {
+      const auto node = static_cast<std::size_t>(i);
+      const int j = basis_.aggregate[node];
+      const auto& phi = basis_.value[node];
+      for (int m = 0; m < basis_.modes(j); ++m) {
+        const double c = correction[basis_.first[static_cast<std::size_t>(j)] + m];
+        z(i, 0) += phi[static_cast<std::size_t>(2 * m)] * c;
+        z(i, 1) += phi[static_cast<std::size_t>(2 * m + 1)] * c;
+      }
+    }
+  }
+
+ private:
+  bool symmetric_;
+  CoarseBasis basis_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
+  bool usable_ = false;
+};
 
 // The block-diagonal part and the preconditioner of solve_block.
 class BlockSystem {
  public:
   BlockSystem(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
-              const BlockOperator& coupling, bool symmetric)
+              const BlockOperator& coupling, bool symmetric, const CoupledCoarseSpace* coarse_space)
       : matrix_x_(matrix_x ? *matrix_x : matrix_z),
         matrix_z_(matrix_z),
         coupling_(coupling),
         shared_(matrix_x == nullptr) {
+    if (coarse_space) {
+      coupled_ = std::make_unique<CoupledCoarse>(matrix_x_, matrix_z_, *coarse_space, symmetric);
+      if (coupled_->usable()) {
+        inverse_diagonal_.resize(matrix_z.rows(), 2);
+        inverse_diagonal_.col(0) = matrix_x_.diagonal().cwiseInverse();
+        inverse_diagonal_.col(1) = matrix_z_.diagonal().cwiseInverse();
+        return;
+      }
+      coupled_.reset();  // not SPD: the per-component preconditioner below
+    }
     if (symmetric) {
       symmetric_z_ = std::make_unique<SymmetricTwoLevel>(matrix_z, true);
       if (!shared_) symmetric_x_ = std::make_unique<SymmetricTwoLevel>(matrix_x_, true);
@@ -328,6 +598,11 @@ class BlockSystem {
   }
 
   void precondition(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
+    if (coupled_) {
+      z = inverse_diagonal_.cwiseProduct(r);
+      coupled_->add_correction(r, z);
+      return;
+    }
     if (shared_) {
       if (symmetric_z_) symmetric_z_->apply(r, z);
       else general_z_->apply(r, z);
@@ -354,6 +629,8 @@ class BlockSystem {
   bool shared_;
   std::unique_ptr<SymmetricTwoLevel> symmetric_x_, symmetric_z_;
   std::unique_ptr<GeneralTwoLevel> general_x_, general_z_;
+  std::unique_ptr<CoupledCoarse> coupled_;
+  Eigen::MatrixXd inverse_diagonal_;  // n x 2, with coupled_
 };
 
 double frobenius_dot(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
@@ -411,9 +688,10 @@ void block_bicgstab(const BlockSystem& system, const Eigen::MatrixXd& rhs, Eigen
 
 CgReport solve_block(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
                      const BlockOperator& coupling, bool symmetric, const Eigen::MatrixXd& rhs,
-                     Eigen::MatrixXd& solution, double rtol, long max_iterations) {
+                     Eigen::MatrixXd& solution, double rtol, long max_iterations,
+                     const CoupledCoarseSpace* coarse_space) {
   CgReport report;
-  const BlockSystem system(matrix_x, matrix_z, coupling, symmetric);
+  const BlockSystem system(matrix_x, matrix_z, coupling, symmetric, coarse_space);
   const double rhs_norm2 = rhs.squaredNorm();
   if (rhs_norm2 == 0.0) {
     solution.setZero();

@@ -2,6 +2,8 @@
 
 #include "runout/sph/transpose_stress.hpp"
 
+#include <algorithm>
+
 #include "runout/sph/predictor.hpp"
 
 namespace runout::sph {
@@ -41,6 +43,9 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
       divergence_weight_[k] = mass * g;
     }
   }
+  adjoint_form_ = !layout.axisymmetric && layout.ghost_count == 0 &&
+                  std::all_of(planar_mass.begin(), planar_mass.begin() + static_cast<long>(n),
+                              [&](double m) { return m == planar_mass[0]; });
   point_velocity_.assign(real_count, Vec2{});
   point_stress_.assign(real_count, Tensor2{});  // dummies keep S = 0
   if (layout.axisymmetric) {
@@ -121,6 +126,160 @@ void TransposeStress::apply(const Eigen::MatrixXd& velocity, Eigen::MatrixXd& ac
     }
     ax[a] = sx;
     ay[a] = sy;
+  }
+}
+
+namespace {
+
+// The entry of aggregate `j` in a short list, appended (zero) if absent.
+template <class Entry>
+Entry& entry_of(std::vector<Entry>& list, int j) {
+  for (Entry& e : list)
+    if (e.aggregate == j) return e;
+  list.push_back(Entry{});
+  list.back().aggregate = j;
+  return list.back();
+}
+
+Vec2 basis_value(const CoarseBasis& basis, std::size_t i, int m) {
+  return {basis.value[i][2 * m], basis.value[i][2 * m + 1]};
+}
+
+}  // namespace
+
+// Pass 1 of apply for the basis functions reaching particle c: their gradients, S_T / rho^2 and
+// extra terms, into `stresses` (cleared; its capacity is reused).
+void TransposeStress::coarse_stress(std::size_t c, const CoarseBasis& basis,
+                                    std::vector<CoarseStress>& stresses) const {
+  const bool axisymmetric = !radius_.empty();
+  stresses.clear();
+  // g_ij = d_j v_i as in apply (xx, xy = d_y v_x, yx = d_x v_y, yy) and grad phi, in `extra`.
+  auto add = [&](std::size_t node, Vec2 w, double sign, double inverse_radius) {
+    const int j = basis.aggregate[node];
+    CoarseStress& e = entry_of(stresses, j);
+    for (int m = 0; m < basis.modes(j); ++m) {
+      const Vec2 v = basis_value(basis, node, m);
+      e.gradient[m] =
+          e.gradient[m] + Tensor2{sign * v.x * w.x, sign * v.x * w.y, v.y * w.x, v.y * w.y};
+      if (axisymmetric) e.extra[m] += (v.x * inverse_radius) * w;
+    }
+  };
+  Vec2 weight_sum{};
+  for (std::size_t k = neighbours_.begin(c); k < neighbours_.end(c); ++k) {
+    const Vec2 w = gradient_weight_[k];
+    weight_sum += w;
+    const std::size_t d = neighbours_.indices[k];
+    if (d >= ghost_end_) continue;  // dummies: v = 0, phi = 0
+    const bool ghost = d >= fluid_count_;
+    const std::size_t parent = ghost ? (*ghost_parent_)[d - fluid_count_] : d;
+    add(parent, w, ghost && reflected_ ? -1.0 : 1.0, axisymmetric ? 1.0 / radius_[parent] : 0.0);
+  }
+  // The -v_c (and -phi_c) of every difference.
+  add(c, -1.0 * weight_sum, 1.0, axisymmetric ? 1.0 / radius_[c] : 0.0);
+  const double eta = viscosity_[c];
+  const int own = basis.aggregate[c];
+  for (CoarseStress& e : stresses)
+    for (int m = 0; m < basis.modes(e.aggregate); ++m) {
+      const double phi =
+          axisymmetric && e.aggregate == own ? basis_value(basis, c, m).x / radius_[c] : 0.0;
+      const Tensor2& g = e.gradient[m];
+      const double bulk = eta * (g.xx + g.yy + phi);
+      e.stress[m] = inverse_density2_[c] *
+                    Tensor2{eta * g.xx - bulk, eta * g.yx, eta * g.xy, eta * g.yy - bulk};
+      e.extra[m] = eta * e.extra[m];
+    }
+}
+
+void TransposeStress::coarse_image(const CoarseBasis& basis, double scale,
+                                   CoarseBlocks& blocks) const {
+  if (adjoint_form_) {
+    adjoint_image(basis, scale, blocks);
+    return;
+  }
+  const std::size_t n = fluid_count_;
+  const long nl = static_cast<long>(n);
+  std::vector<std::vector<CoarseStress>> stress(n);
+#pragma omp parallel for schedule(static)
+  for (long ic = 0; ic < nl; ++ic)
+    coarse_stress(static_cast<std::size_t>(ic), basis, stress[static_cast<std::size_t>(ic)]);
+  divergence_image(basis, stress, scale, blocks);
+}
+
+// With equal fluid masses the swap of a and b in pass 2 (mu_b (S_a + S_b) . grad_a W_ab, the
+// dummies' S = 0 and their v = 0 alike on both sides) gives, for any u and v,
+//   sum_a u_a . (T v)_a = -sum_c rho_c (S_T(v)_c / rho_c^2) : g(u)_c,
+// the pairing of pass 1's gradient g(u) with the stress of v (the header's adjointness): the
+// block (I, J) is summed over the particles c that both reach, without pass 2.
+void TransposeStress::adjoint_image(const CoarseBasis& basis, double scale,
+                                    CoarseBlocks& blocks) const {
+  std::vector<CoarseStress> stress;  // of one particle at a time: no per-particle storage
+  for (std::size_t c = 0; c < fluid_count_; ++c) {
+    coarse_stress(c, basis, stress);
+    const double weight = -scale / inverse_density_[c];
+    for (const CoarseStress& test : stress) {
+      const int i = test.aggregate;
+      for (const CoarseStress& trial : stress) {
+        std::array<double, 16>& block = coarse_block(blocks, i, trial.aggregate);
+        for (int m = 0; m < basis.modes(i); ++m) {
+          const Tensor2& g = test.gradient[m];
+          for (int mp = 0; mp < basis.modes(trial.aggregate); ++mp) {
+            const Tensor2& t = trial.stress[mp];
+            block[4 * m + mp] += weight * (g.xx * t.xx + g.xy * t.xy + g.yx * t.yx + g.yy * t.yy);
+          }
+        }
+      }
+    }
+  }
+}
+
+void TransposeStress::divergence_image(const CoarseBasis& basis,
+                                       const std::vector<std::vector<CoarseStress>>& stress,
+                                       double scale, CoarseBlocks& blocks) const {
+  const std::size_t n = fluid_count_;
+  const int nc = basis.aggregates();
+  std::vector<std::size_t> first, member;
+  aggregate_members(basis, first, member);
+  // Pass 2 per aggregate I and member a: (T phi_J,m')_a for every basis function reaching a,
+  // projected on the basis functions phi_I,m of a into the 4 x 4 block (I, J).
+  struct Image {
+    int aggregate;
+    std::array<Vec2, 4> value;  // (T phi_J,m')_a
+  };
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nc; ++i) {
+    std::vector<Image> image;
+    for (std::size_t k = first[i]; k < first[i + 1]; ++k) {
+      const std::size_t a = member[k];
+      image.clear();
+      auto add = [&](const CoarseStress& e, Vec2 w, bool mirror, bool self) {
+        Image& t = entry_of(image, e.aggregate);
+        for (int m = 0; m < basis.modes(e.aggregate); ++m) {
+          const Tensor2& s = e.stress[m];
+          const double sxy = mirror ? -s.xy : s.xy, syx = mirror ? -s.yx : s.yx;
+          t.value[m] += Vec2{s.xx * w.x + sxy * w.y, syx * w.x + s.yy * w.y};
+          if (self && !radius_.empty()) t.value[m] += inverse_density_[a] * e.extra[m];
+        }
+      };
+      Vec2 weight_sum{};
+      for (std::size_t kb = neighbours_.begin(a); kb < neighbours_.end(a); ++kb) {
+        const Vec2 w = divergence_weight_[kb];
+        weight_sum += w;
+        const std::size_t b = neighbours_.indices[kb];
+        if (b >= ghost_end_) continue;  // dummies: S = 0
+        const bool ghost = b >= n;
+        const std::size_t parent = ghost ? (*ghost_parent_)[b - n] : b;
+        for (const CoarseStress& e : stress[parent]) add(e, w, ghost && reflected_, false);
+      }
+      for (const CoarseStress& e : stress[a]) add(e, weight_sum, false, true);
+      for (const Image& t : image) {
+        std::array<double, 16>& block = coarse_block(blocks, i, t.aggregate);
+        for (int m = 0; m < basis.modes(i); ++m) {
+          const Vec2 phi = scale * basis_value(basis, a, m);
+          for (int mp = 0; mp < basis.modes(t.aggregate); ++mp)
+            block[4 * m + mp] += phi.x * t.value[mp].x + phi.y * t.value[mp].y;
+        }
+      }
+    }
   }
 }
 
