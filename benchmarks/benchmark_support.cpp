@@ -3,6 +3,7 @@
 #include "benchmark_support.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -58,6 +59,7 @@ CompetingProcess::CompetingProcess(int nice_level) {
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("benchmark: fork failed for the competing process");
   if (pid_ == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlives the benchmark, however it ends
     setsid();
     [[maybe_unused]] const int niceness = nice(nice_level);  // -1: stays at the parent's
     volatile unsigned long spin = 0;

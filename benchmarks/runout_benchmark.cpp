@@ -214,7 +214,8 @@ int main(int argc, char** argv) {
   app.add_flag("--under-load", under_load,
                "sph: only the headline run alone and beside a busy process (the default team)");
   app.add_flag("--fixed-team", fixed_team,
-               "--under-load: also with the team fixed at OMP_NUM_THREADS beside the busy process");
+               "--under-load: also with the team fixed at OMP_NUM_THREADS beside the busy process "
+               "(slow: 7x to 110x the quiet wall time)");
   app.add_option("--spacing", spacing, "--under-load: dx of the headline run [m]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -1,12 +1,16 @@
 #pragma once
 // CPUs, memory and time a member asks Slurm for, estimated from the case size: particles or
 // cells times an upper bound of the steps (to run.end_time_s; a run that stops ends earlier), at
-// throughputs measured on the 2-core reference machine (2026-12, one thread):
-//   ISPH, granular:  3.0e5 particle-steps/s (Group A a = 0.6 at dx = 4, 2.5, 1, 0.7 mm:
-//                    2.98e5, 3.10e5, 3.52e5, 3.23e5); 1.7x on two threads (benchmarks/README.md)
+// throughputs measured on the 2-core reference machine (one thread):
+//   ISPH, granular:  1.1e5 particle-steps/s (2026-12-18, with the full deviatoric viscous
+//                    stress: Group A a = 0.6 at dx = 1 mm, Coulomb, to rest, 1.11e5);
+//                    1.27x on two threads (benchmarks/README.md, "Issue #14"); 0.6 x cpus beyond
+//                    (a guess). The 3.0e5 of 2026-12-13 predates the deviatoric step.
 //   Savage–Hutter:   1.3e7 cell-steps/s (a = 0.6, 2000 cells: 3535 steps in 0.55 s)
-//   memory (max RSS): ISPH 16 MB + 1.5 kB per particle (17.6 MB at 252, 22.7 MB at 4150,
-//                    29.0 MB at 8449 particles); Savage–Hutter 18.4 MB at 2000 cells
+//   memory (max RSS): ISPH 16 MB + 8.5 kB per particle (2026-12-18, with the coupled viscous
+//                    preconditioner: 32.6 MB at 4150, 463 MB at 66400, 2128 MB at 265600
+//                    particles; doc/decisions/0027-memory-estimate-at-load.md); Savage–Hutter
+//                    18.4 MB at 2000 cells
 // The request is generous, since a task that overruns is killed: time 3x the estimate plus a
 // minute, memory 2x the estimate and at least 256 MB. CPUs: 1 for the depth-averaged model
 // (serial); ISPH 1 below 2000 particles, 2 below 50000, else 4 (2 measured, 4 a guess).

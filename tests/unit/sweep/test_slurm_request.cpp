@@ -54,12 +54,13 @@ TEST(ResourceEstimate, FromParticlesOrCellsTimesSteps) {
   facts.sh_steps = 7000;
   const TaskResources sph = estimate_member_resources(facts, "sph");
   EXPECT_EQ(sph.cpus, 2);
-  EXPECT_NEAR(sph.estimated_run_s, 4150.0 * 8000 / 3.0e5 / 1.7, 1e-9);
-  EXPECT_EQ(sph.time_s, 300);  // 3 x 65 s + 60 s, rounded up to whole minutes
+  EXPECT_NEAR(sph.estimated_run_s, 4150.0 * 8000 / 1.1e5 / 1.27, 1e-9);
+  EXPECT_EQ(sph.time_s, 780);  // 3 x 237.7 s + 60 s, rounded up to whole minutes
   EXPECT_EQ(sph.memory_mb, 256);
   facts.sph_particles = 1000000;
   EXPECT_EQ(estimate_member_resources(facts, "sph").cpus, 4);
-  EXPECT_EQ(estimate_member_resources(facts, "sph").memory_mb, 3032);  // 2 x (16 + 1.5e-3 x 1e6) MB
+  EXPECT_EQ(estimate_member_resources(facts, "sph").memory_mb,
+            17032);  // 2 x (16 + 8.5e-3 x 1e6) MB
   const TaskResources sh = estimate_member_resources(facts, "sh");
   EXPECT_EQ(sh.cpus, 1);
   EXPECT_EQ(sh.time_s, 120);
