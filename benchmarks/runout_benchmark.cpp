@@ -108,8 +108,7 @@ void benchmark_sph(const fs::path& cases, const std::string& headline, std::vect
   double first_rate = 0.0;
   for (const int count : threads) {
     omp_set_num_threads(count);
-    double load[3] = {0.0, 0.0, 0.0};
-    getloadavg(load, 3);
+    const double load = load_average();
     const double cpu_start = process_cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
     const auto record =
@@ -128,7 +127,7 @@ void benchmark_sph(const fs::path& cases, const std::string& headline, std::vect
         "%s at t = %.3f s, runout %.5f m, wall %.2f s (target < 20 s), cpu %.2f s, %.3g "
         "particle-steps/s "
         "(x%.2f against %d thread%s)\n",
-        count, count == 1 ? "" : "s", load[0], summary.resolution, summary.steps,
+        count, count == 1 ? "" : "s", load, summary.resolution, summary.steps,
         summary.stopped ? "at rest" : "NOT at rest", summary.stop_time.value_or(summary.end_time),
         summary.runout, wall, cpu, rate, rate / first_rate, threads.front(),
         threads.front() == 1 ? "" : "s");
@@ -162,8 +161,7 @@ void benchmark_axisymmetric_cost(const fs::path& cases, int threads) {
   const char* names[2] = {"planar group A a = 0.6, dx = 1 mm",
                           "axisymmetric group B a = 0.6 (case dx)"};
   for (int k = 0; k < 2; ++k) {
-    double load[3] = {0.0, 0.0, 0.0};
-    getloadavg(load, 3);
+    const double load = load_average();
     std::vector<std::string> overrides = {"run.end_time_s=0.05", "run.write_fields=false",
                                           "run.output_times_s=[]"};
     if (k == 0) overrides.push_back("sph.spacing_m=0.001");
@@ -180,7 +178,7 @@ void benchmark_axisymmetric_cost(const fs::path& cases, int threads) {
         "viscous %.1f iterations per step (load average %.2f before)\n",
         names[k], record.summary.resolution, record.summary.steps, wall, 1.0 / cost[k],
         counter(record.summary, "ppe_iterations_mean"),
-        steps > 0.0 ? counter(record.summary, "viscous_iterations_total") / steps : 0.0, load[0]);
+        steps > 0.0 ? counter(record.summary, "viscous_iterations_total") / steps : 0.0, load);
   }
   std::printf("  axisymmetric / planar cost per particle-step: %.2f (target <= 2)\n",
               cost[1] / cost[0]);

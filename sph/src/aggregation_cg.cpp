@@ -89,19 +89,27 @@ void multiply(const RowMajorSparse& matrix, const Eigen::MatrixXd& x, Eigen::Mat
   }
 }
 
+// The members of every aggregate J of `aggregate` (count aggregates), member[first[J] ..
+// first[J + 1]) in ascending order: a counting sort.
+void list_members(const std::vector<int>& aggregate, int count, std::vector<std::size_t>& first,
+                  std::vector<std::size_t>& member) {
+  const std::size_t n = aggregate.size(), nc = static_cast<std::size_t>(count);
+  first.assign(nc + 1, 0);
+  member.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(aggregate[i]) + 1];
+  for (std::size_t j = 0; j < nc; ++j) first[j + 1] += first[j];
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) member[fill[static_cast<std::size_t>(aggregate[i])]++] = i;
+}
+
 // Adds the entries of A_c = P^T A P, shifted by `offset` in rows and columns, to `entries`:
 // (A_c)_IJ = sum over i in I, j in J of a_ij, summed row by row of A_c (members of I listed by a
 // counting sort) into a dense accumulator.
 void galerkin_entries(const RowMajorSparse& matrix, const std::vector<int>& aggregate, int count,
                       int offset, std::vector<Eigen::Triplet<double>>& entries) {
-  const std::size_t n = aggregate.size(), nc = static_cast<std::size_t>(count);
-  std::vector<std::size_t> first(nc + 1, 0), member(n);
-  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(aggregate[i]) + 1];
-  for (std::size_t c = 0; c < nc; ++c) first[c + 1] += first[c];
-  {
-    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) member[fill[static_cast<std::size_t>(aggregate[i])]++] = i;
-  }
+  const std::size_t nc = static_cast<std::size_t>(count);
+  std::vector<std::size_t> first, member;
+  list_members(aggregate, count, first, member);
   std::vector<double> accumulator(nc, 0.0);
   std::vector<int> touched;
   std::vector<char> seen(nc, 0);
@@ -317,15 +325,7 @@ Eigen::SparseMatrix<double> CoarseBasis::prolongation() const {
 
 void aggregate_members(const CoarseBasis& basis, std::vector<std::size_t>& first,
                        std::vector<std::size_t>& member) {
-  const std::size_t n = basis.aggregate.size();
-  const auto nc = static_cast<std::size_t>(basis.aggregates());
-  first.assign(nc + 1, 0);
-  member.resize(n);
-  for (std::size_t i = 0; i < n; ++i) ++first[static_cast<std::size_t>(basis.aggregate[i]) + 1];
-  for (std::size_t j = 0; j < nc; ++j) first[j + 1] += first[j];
-  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    member[fill[static_cast<std::size_t>(basis.aggregate[i])]++] = i;
+  list_members(basis.aggregate, basis.aggregates(), first, member);
 }
 
 std::array<double, 16>& coarse_block(CoarseBlocks& blocks, int i, int j) {
