@@ -34,6 +34,7 @@
 #include "benchmark_support.hpp"
 #include "case_loading.hpp"
 #include "model_runner.hpp"
+#include "runout/common/heap_reuse.hpp"
 #include "runout/common/rheology/material.hpp"
 
 namespace runout::app {
@@ -189,6 +190,7 @@ void benchmark_axisymmetric_cost(const fs::path& cases, int threads) {
 }  // namespace runout::app
 
 int main(int argc, char** argv) {
+  runout::common::keep_freed_heap_memory();  // as runout itself (doc/decisions/0032)
   CLI::App app{
       "runout_benchmark: speed figures of the Savage–Hutter and ISPH models "
       "(benchmarks/README.md)"};

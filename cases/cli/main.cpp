@@ -36,6 +36,7 @@
 #include "commands.hpp"
 #include "runout/common/case_document.hpp"
 #include "runout/common/checkpoint.hpp"
+#include "runout/common/heap_reuse.hpp"
 #include "runout/common/output/write_error.hpp"
 #include "runout/version.hpp"
 #include "sweep_case_services.hpp"
@@ -96,6 +97,7 @@ int forward_to_benchmark(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "benchmark") return forward_to_benchmark(argc, argv);
+  runout::common::keep_freed_heap_memory();  // a step's work arrays reuse the last step's pages
   CLI::App app{"runout: ISPH and Savage–Hutter runout of dry granular collapses"};
   app.set_version_flag("--version",
                        std::string(runout::code_version) + " (" + runout::git_revision + ")");

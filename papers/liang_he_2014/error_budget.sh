@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # The ISPH error budget of Group A a = 0.6 (papers/liang_he_2014/README.md, "Error budget"):
 # `runout study reference` at the case resolution and with one numerical parameter changed at a
-# time (spacing halved, CFL number halved, ten times the viscosity cap, the shear-rate floor of
-# the regularisation ten times larger, the shifting coefficient halved and doubled, two members of
-# the run-to-run ensemble), then error_budget.py prints how far each moves the deposit and the
-# runout. Usage: bash papers/liang_he_2014/error_budget.sh [OUT]   (default out/error_budget;
-# about 1.5 h on one core of the reference machine, most of it the 0.5 mm run)
+# time (spacing halved and coarsened, CFL number halved, the mixed source's relaxation rate halved
+# and doubled, ten times the viscosity cap, the shear-rate floor of the regularisation ten times
+# larger, the viscous solve's rtol, the shifting coefficient halved and doubled), and an ensemble:
+# the base and the two shifting runs again with perturbation seeds 1 .. SEEDS, whose paired
+# differences separate the shifting coefficient's effect on the thin front from the run-to-run
+# spread. error_budget.py prints the table.
+# Usage: [JOBS=2] [SEEDS=5] bash papers/liang_he_2014/error_budget.sh [OUT]
+#   (default out/error_budget; JOBS runs at once, one thread each; about 2.5 h of one core of the
+#   reference machine, of which the 0.5 mm run is about 40 min)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-out/error_budget}
-export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE
+jobs=${JOBS:-1}
+seeds=${SEEDS:-5}
+export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
 case_file=cases/column_collapse/group_a/a0.6.toml
 run() {  # NAME KEY=VALUE...
   local name=$1; shift
@@ -19,15 +25,29 @@ run() {  # NAME KEY=VALUE...
     --out "$out/$name" --quiet > "$out/$name.txt"
   echo "error_budget: $name done" >&2
 }
+queue() {  # NAME KEY=VALUE...: run it, with at most $jobs runs at once
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
+  run "$@" &
+}
 mkdir -p "$out"
-run base
-run cfl_half sph.time_step.cfl=0.05
-run cap_x10 sph.viscous.viscosity_ratio_cap=1e7
-run floor_x10 material.shear_rate_floor_per_s=1e-2
-run shifting_half sph.shifting.coefficient=1
-run shifting_double sph.shifting.coefficient=4
-run seed1 sph.run.perturbation_seed=1
-run seed2 sph.run.perturbation_seed=2
-run spacing_half sph.spacing_m=0.0005
-/usr/bin/python3 papers/liang_he_2014/error_budget.py "$out" base \
-  cfl_half cap_x10 floor_x10 shifting_half shifting_double seed1 seed2 spacing_half
+queue spacing_half sph.spacing_m=0.0005  # the longest first
+queue base
+queue cfl_half sph.time_step.cfl=0.05
+queue kappa_half sph.ppe.mixed_relaxation_rate=0.5
+queue kappa_double sph.ppe.mixed_relaxation_rate=2
+queue cap_x10 sph.viscous.viscosity_ratio_cap=1e7
+queue floor_x10 material.shear_rate_floor_per_s=1e-2
+queue rtol_1e-6 sph.viscous.rtol=1e-6
+queue shifting_half sph.shifting.coefficient=1
+queue shifting_double sph.shifting.coefficient=4
+queue spacing_1.41 sph.spacing_m=0.001414
+queue spacing_2 sph.spacing_m=0.002
+for seed in $(seq 1 "$seeds"); do
+  queue "base_s$seed" "sph.run.perturbation_seed=$seed"
+  queue "shifting_half_s$seed" sph.shifting.coefficient=1 "sph.run.perturbation_seed=$seed"
+  queue "shifting_double_s$seed" sph.shifting.coefficient=4 "sph.run.perturbation_seed=$seed"
+done
+wait
+/usr/bin/python3 papers/liang_he_2014/error_budget.py "$out" base --seeds "$seeds" \
+  spacing_half spacing_1.41 spacing_2 cfl_half kappa_half kappa_double cap_x10 floor_x10 \
+  rtol_1e-6 shifting_half shifting_double base_s1 base_s2
