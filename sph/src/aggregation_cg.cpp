@@ -505,6 +505,7 @@ class CoupledCoarse {
                 const CoupledCoarseSpace& space, bool symmetric)
       : symmetric_(symmetric) {
     basis_ = coupled_coarse_basis(matrix_z, space.positions);
+    aggregate_members(basis_, member_first_, member_);
     CoarseBlocks blocks = diagonal_galerkin(matrix_x, matrix_z, basis_);
     space.coupling(basis_, blocks);
     const Eigen::SparseMatrix<double> coarse = coarse_matrix(basis_, blocks);
@@ -519,21 +520,30 @@ class CoupledCoarse {
 
   bool usable() const { return usable_; }
 
-  // z += P2 A2_c^-1 P2^T r.
+  // z += P2 A2_c^-1 P2^T r. The restriction gathers per aggregate over its members in ascending
+  // order, as a serial loop over the nodes would sum, so the result does not depend on the
+  // number of threads.
   void add_correction(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
     const long n = r.rows();
-    Eigen::VectorXd restricted = Eigen::VectorXd::Zero(basis_.columns());
-    for (long i = 0; i < n; ++i) {
-      const auto node = static_cast<std::size_t>(i);
-      const int j = basis_.aggregate[node];
-      const auto& phi = basis_.value[node];
-      for (int m = 0; m < basis_.modes(j); ++m)
-        restricted[basis_.first[static_cast<std::size_t>(j)] + m] +=
-            phi[static_cast<std::size_t>(2 * m)] * r(i, 0) +
-            phi[static_cast<std::size_t>(2 * m + 1)] * r(i, 1);
+    const int aggregates = basis_.aggregates();
+    Eigen::VectorXd restricted(basis_.columns());
+#pragma omp parallel for schedule(static) if (n > 2000)
+    for (int j = 0; j < aggregates; ++j) {
+      const auto aggregate = static_cast<std::size_t>(j);
+      const long column = basis_.first[aggregate];
+      for (int m = 0; m < basis_.modes(j); ++m) restricted[column + m] = 0.0;
+      for (std::size_t k = member_first_[aggregate]; k < member_first_[aggregate + 1]; ++k) {
+        const std::size_t node = member_[k];
+        const auto i = static_cast<long>(node);
+        const auto& phi = basis_.value[node];
+        for (int m = 0; m < basis_.modes(j); ++m)
+          restricted[column + m] += phi[static_cast<std::size_t>(2 * m)] * r(i, 0) +
+                                    phi[static_cast<std::size_t>(2 * m + 1)] * r(i, 1);
+      }
     }
     const Eigen::VectorXd correction = symmetric_ ? Eigen::VectorXd(ldlt_.solve(restricted))
                                                   : Eigen::VectorXd(lu_.solve(restricted));
+#pragma omp parallel for schedule(static) if (n > 2000)
     for (long i = 0; i < n; ++i) {
       const auto node = static_cast<std::size_t>(i);
       const int j = basis_.aggregate[node];
@@ -549,6 +559,7 @@ class CoupledCoarse {
  private:
   bool symmetric_;
   CoarseBasis basis_;
+  std::vector<std::size_t> member_first_, member_;  // aggregate_members of basis_
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
   bool usable_ = false;

@@ -2,6 +2,8 @@
 
 #include "runout/sph/transpose_stress.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
 #include "runout/sph/predictor.hpp"
@@ -210,21 +212,45 @@ void TransposeStress::coarse_image(const CoarseBasis& basis, double scale,
 //   sum_a u_a . (T v)_a = -sum_c rho_c (S_T(v)_c / rho_c^2) : g(u)_c,
 // the pairing of pass 1's gradient g(u) with the stress of v (the header's adjointness): the
 // block (I, J) is summed over the particles c that both reach, without pass 2.
+// In parallel, owner computes: every thread owns a contiguous range of block rows I and visits
+// the particles in ascending order, skipping those that reach none of its rows (a particle on the
+// border of two ranges is computed by both). Each block receives its terms in the order of the
+// serial loop, so the sums do not depend on the number of threads.
 void TransposeStress::adjoint_image(const CoarseBasis& basis, double scale,
                                     CoarseBlocks& blocks) const {
-  std::vector<CoarseStress> stress;  // of one particle at a time: no per-particle storage
-  for (std::size_t c = 0; c < fluid_count_; ++c) {
-    coarse_stress(c, basis, stress);
-    const double weight = -scale / inverse_density_[c];
-    for (const CoarseStress& test : stress) {
-      const int i = test.aggregate;
-      for (const CoarseStress& trial : stress) {
-        std::array<double, 16>& block = coarse_block(blocks, i, trial.aggregate);
-        for (int m = 0; m < basis.modes(i); ++m) {
-          const Tensor2& g = test.gradient[m];
-          for (int mp = 0; mp < basis.modes(trial.aggregate); ++mp) {
-            const Tensor2& t = trial.stress[mp];
-            block[4 * m + mp] += weight * (g.xx * t.xx + g.xy * t.xy + g.yx * t.yx + g.yy * t.yy);
+  const long rows = basis.aggregates();
+#pragma omp parallel
+  {
+    const long threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const int row_begin = static_cast<int>(rows * thread / threads);
+    const int row_end = static_cast<int>(rows * (thread + 1) / threads);
+    auto owned = [&](int i) { return i >= row_begin && i < row_end; };
+    // The aggregates that coarse_stress(c) lists: c's own and those of its fluid neighbours
+    // (the adjoint form has no ghosts; dummies carry no basis function).
+    auto reaches_owned_row = [&](std::size_t c) {
+      if (owned(basis.aggregate[c])) return true;
+      for (std::size_t k = neighbours_.begin(c); k < neighbours_.end(c); ++k) {
+        const std::size_t d = neighbours_.indices[k];
+        if (d < fluid_count_ && owned(basis.aggregate[d])) return true;
+      }
+      return false;
+    };
+    std::vector<CoarseStress> stress;  // of one particle at a time: no per-particle storage
+    for (std::size_t c = 0; c < fluid_count_; ++c) {
+      if (!reaches_owned_row(c)) continue;
+      coarse_stress(c, basis, stress);
+      const double weight = -scale / inverse_density_[c];
+      for (const CoarseStress& test : stress) {
+        const int i = test.aggregate;
+        if (!owned(i)) continue;
+        for (const CoarseStress& trial : stress) {
+          std::array<double, 16>& block = coarse_block(blocks, i, trial.aggregate);
+          for (int m = 0; m < basis.modes(i); ++m) {
+            const Tensor2& g = test.gradient[m];
+            for (int mp = 0; mp < basis.modes(trial.aggregate); ++mp) {
+              const Tensor2& t = trial.stress[mp];
+              block[4 * m + mp] += weight * (g.xx * t.xx + g.xy * t.xy + g.yx * t.yx + g.yy * t.yy);
+            }
           }
         }
       }
