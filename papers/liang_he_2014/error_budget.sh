@@ -8,8 +8,8 @@
 # differences separate the shifting coefficient's effect on the thin front from the run-to-run
 # spread. error_budget.py prints the table.
 # Usage: [JOBS=2] [SEEDS=5] bash papers/liang_he_2014/error_budget.sh [OUT]
-#   (default out/error_budget; JOBS runs at once, one thread each; about 2.5 h of one core of the
-#   reference machine, of which the 0.5 mm run is about 40 min)
+#   (default out/error_budget; JOBS runs at once, one thread each; about 1.5 h of one core of the
+#   reference machine, of which the 0.5 mm run is about 25 min: JOBS=2 takes about 50 min)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-out/error_budget}
@@ -48,6 +48,8 @@ for seed in $(seq 1 "$seeds"); do
   queue "shifting_double_s$seed" sph.shifting.coefficient=4 "sph.run.perturbation_seed=$seed"
 done
 wait
+members=()
+for seed in $(seq 1 "$seeds"); do members+=("base_s$seed"); done
 /usr/bin/python3 papers/liang_he_2014/error_budget.py "$out" base --seeds "$seeds" \
   spacing_half spacing_1.41 spacing_2 cfl_half kappa_half kappa_double cap_x10 floor_x10 \
-  rtol_1e-6 shifting_half shifting_double base_s1 base_s2
+  rtol_1e-6 shifting_half shifting_double "${members[@]}"
