@@ -94,14 +94,15 @@ def mean_and_error(values):
     return mean, spread / len(values) ** 0.5
 
 
-def members(out, name, seeds):
-    """The ensemble of a name: itself (seed 0) and name_s1 .. name_sK, if all are present."""
+def members(out, name, seeds, rheology):
+    """The ensemble of a name: itself (seed 0) and name_s1 .. name_sK, if all have the rheology."""
     names = [name] + [f"{name}_s{k}" for k in range(1, seeds + 1)]
-    return names if all(os.path.isdir(os.path.join(out, n)) for n in names) else None
+    present = all(os.path.exists(os.path.join(out, n, f"reference_sph_{rheology}.csv")) for n in names)
+    return names if present else None
 
 
 def print_ensemble(out, base, variants, seeds, rheology):
-    base_members = members(out, base, seeds)
+    base_members = members(out, base, seeds, rheology)
     if base_members is None:
         return
     runouts = [figures(os.path.join(out, n), rheology)["runout"] for n in base_members]
@@ -112,7 +113,7 @@ def print_ensemble(out, base, variants, seeds, rheology):
     print(f"{'change':18s} {'pairs':>5s} {'deposit L1 [%]':>15s} {'d(dd) mean [%]':>15s} "
           f"{'+- SE [%]':>10s} {'d(dd) range [%]':>17s} {'d(E_k pk) [%]':>14s}")
     for name in variants:
-        names = members(out, name, seeds)
+        names = members(out, name, seeds, rheology)
         if names is None:
             continue
         pairs = [compare(out, b, v, rheology) for b, v in zip(base_members, names)]

@@ -4,7 +4,8 @@
 # time (spacing halved and coarsened, CFL number halved, the mixed source's relaxation rate halved
 # and doubled, ten times the viscosity cap, the shear-rate floor of the regularisation ten times
 # larger, the viscous solve's rtol, the shifting coefficient halved and doubled), and an ensemble:
-# the base and the two shifting runs again with perturbation seeds 1 .. SEEDS, whose paired
+# the base and the two shifting runs again with perturbation seeds 1 .. SEEDS (README: 5, and 11
+# for the Coulomb row of the doubled coefficient), whose paired
 # differences separate the shifting coefficient's effect on the thin front from the run-to-run
 # spread. error_budget.py prints the table.
 # Usage: [JOBS=2] [SEEDS=5] bash papers/liang_he_2014/error_budget.sh [OUT]
