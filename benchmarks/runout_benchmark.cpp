@@ -9,9 +9,10 @@
 //        case of CASES/group_a, group_c and group_d with both rheologies at the case resolution,
 //        target < 5 s together.
 //   sph: the headline case (default CASES/group_a/a0.6.toml: the 4150-particle a = 0.6 collapse)
-//        at dx = 1 mm with Mohr–Coulomb friction to rest, target < 20 s wall on the 2-core
-//        machine: particle-steps per second, PPE and viscous iterations per step and the split of
-//        time between the solver phases (the solver's counters), once per OpenMP thread count of
+//        at dx = 1 mm with Mohr–Coulomb friction to rest, target <= 10 s wall on 2 threads of the
+//        2-core machine, the second thread worth >= 1.7x, >= 0.5 M particle-steps/s (issue #14):
+//        particle-steps per second, PPE and viscous iterations per step and the split of time
+//        between the solver phases (the solver's counters), once per OpenMP thread count of
 //        --threads (omp_set_num_threads), with the speed-up against the first count and the load
 //        average before each run (the machine is shared); then the axisymmetric
 //        CASES/group_b/a0.6.toml column against the planar CASES/group_a/a0.6.toml per
@@ -125,7 +126,7 @@ void benchmark_sph(const fs::path& cases, const std::string& headline, std::vect
     std::printf(
         "  a = 0.6, dx = 1 mm, coulomb, %d thread%s (load average %.2f before): %ld particles, %ld "
         "steps, "
-        "%s at t = %.3f s, runout %.5f m, wall %.2f s (target < 20 s), cpu %.2f s, %.3g "
+        "%s at t = %.3f s, runout %.5f m, wall %.2f s (target <= 10 s on 2 threads), cpu %.2f s, %.3g "
         "particle-steps/s "
         "(x%.2f against %d thread%s)\n",
         count, count == 1 ? "" : "s", load, summary.resolution, summary.steps,
