@@ -126,7 +126,8 @@ void benchmark_sph(const fs::path& cases, const std::string& headline, std::vect
     std::printf(
         "  a = 0.6, dx = 1 mm, coulomb, %d thread%s (load average %.2f before): %ld particles, %ld "
         "steps, "
-        "%s at t = %.3f s, runout %.5f m, wall %.2f s (target <= 10 s on 2 threads), cpu %.2f s, %.3g "
+        "%s at t = %.3f s, runout %.5f m, wall %.2f s (target <= 10 s on 2 threads), cpu %.2f s, "
+        "%.3g "
         "particle-steps/s "
         "(x%.2f against %d thread%s)\n",
         count, count == 1 ? "" : "s", load, summary.resolution, summary.steps,

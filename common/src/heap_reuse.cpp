@@ -12,7 +12,7 @@ namespace runout::common {
 
 bool keep_freed_heap_memory() {
 #if defined(__GLIBC__)
-  constexpr int trim_threshold = 1 << 30;        // [bytes] 1 GiB
+  constexpr int trim_threshold = 1 << 30;           // [bytes] 1 GiB
   constexpr int mmap_threshold = 32 * 1024 * 1024;  // [bytes] glibc's largest on 64-bit
   const bool trim = mallopt(M_TRIM_THRESHOLD, trim_threshold) == 1;
   const bool mmap = mallopt(M_MMAP_THRESHOLD, mmap_threshold) == 1;
