@@ -102,11 +102,11 @@ void list_members(const std::vector<int>& aggregate, int count, std::vector<std:
   for (std::size_t i = 0; i < n; ++i) member[fill[static_cast<std::size_t>(aggregate[i])]++] = i;
 }
 
-// Adds the entries of A_c = P^T A P, shifted by `offset` in rows and columns, to `entries`:
+// Adds the entries of A_c = P^T A P to `entries`:
 // (A_c)_IJ = sum over i in I, j in J of a_ij, summed row by row of A_c (members of I listed by a
 // counting sort) into a dense accumulator.
 void galerkin_entries(const RowMajorSparse& matrix, const std::vector<int>& aggregate, int count,
-                      int offset, std::vector<Eigen::Triplet<double>>& entries) {
+                      std::vector<Eigen::Triplet<double>>& entries) {
   const std::size_t nc = static_cast<std::size_t>(count);
   std::vector<std::size_t> first, member;
   list_members(aggregate, count, first, member);
@@ -124,8 +124,7 @@ void galerkin_entries(const RowMajorSparse& matrix, const std::vector<int>& aggr
         accumulator[static_cast<std::size_t>(col)] += it.value();
       }
     for (int col : touched) {
-      entries.emplace_back(static_cast<int>(c) + offset, col + offset,
-                           accumulator[static_cast<std::size_t>(col)]);
+      entries.emplace_back(static_cast<int>(c), col, accumulator[static_cast<std::size_t>(col)]);
       accumulator[static_cast<std::size_t>(col)] = 0.0;
       seen[static_cast<std::size_t>(col)] = 0;
     }
@@ -143,7 +142,7 @@ class TwoLevel {
     if (!coarse) return;
     aggregate_ = aggregate_nodes(matrix, coarse_size_);
     std::vector<Eigen::Triplet<double>> entries;
-    galerkin_entries(matrix, aggregate_, coarse_size_, 0, entries);
+    galerkin_entries(matrix, aggregate_, coarse_size_, entries);
     Eigen::SparseMatrix<double> coarse_matrix(coarse_size_, coarse_size_);
     coarse_matrix.setFromTriplets(entries.begin(), entries.end());
     factor_.compute(coarse_matrix);
@@ -323,11 +322,6 @@ Eigen::SparseMatrix<double> CoarseBasis::prolongation() const {
   return p;
 }
 
-void aggregate_members(const CoarseBasis& basis, std::vector<std::size_t>& first,
-                       std::vector<std::size_t>& member) {
-  list_members(basis.aggregate, basis.aggregates(), first, member);
-}
-
 std::array<double, 16>& coarse_block(CoarseBlocks& blocks, int i, int j) {
   std::vector<CoarseBlock>& row = blocks[static_cast<std::size_t>(i)];
   for (CoarseBlock& block : row)
@@ -400,6 +394,7 @@ CoarseBasis coupled_coarse_basis(const RowMajorSparse& matrix, const Eigen::Matr
   CoarseBasis basis;
   int count = 0;
   basis.aggregate = aggregate_nodes(matrix, count);
+  list_members(basis.aggregate, count, basis.member_first, basis.member);
   const std::size_t n = basis.aggregate.size(), nc = static_cast<std::size_t>(count);
   std::vector<double> cx(nc, 0.0), cy(nc, 0.0), radius(nc, 0.0);
   std::vector<int> size(nc, 0);
@@ -445,8 +440,8 @@ CoarseBlocks diagonal_galerkin(const RowMajorSparse& matrix_x, const RowMajorSpa
     int aggregate;
     std::array<double, 8> value;  // sum_b a_ab phi_m'(b), x (A_x) and y (A_z) per mode m'
   };
-  std::vector<std::size_t> first, member;
-  aggregate_members(basis, first, member);
+  const std::vector<std::size_t>& first = basis.member_first;
+  const std::vector<std::size_t>& member = basis.member;
   CoarseBlocks blocks(static_cast<std::size_t>(basis.aggregates()));
   const int nc = basis.aggregates();
 #pragma omp parallel for schedule(static)
@@ -505,7 +500,6 @@ class CoupledCoarse {
                 const CoupledCoarseSpace& space, bool symmetric)
       : symmetric_(symmetric) {
     basis_ = coupled_coarse_basis(matrix_z, space.positions);
-    aggregate_members(basis_, member_first_, member_);
     CoarseBlocks blocks = diagonal_galerkin(matrix_x, matrix_z, basis_);
     space.coupling(basis_, blocks);
     const Eigen::SparseMatrix<double> coarse = coarse_matrix(basis_, blocks);
@@ -532,8 +526,9 @@ class CoupledCoarse {
       const auto aggregate = static_cast<std::size_t>(j);
       const long column = basis_.first[aggregate];
       for (int m = 0; m < basis_.modes(j); ++m) restricted[column + m] = 0.0;
-      for (std::size_t k = member_first_[aggregate]; k < member_first_[aggregate + 1]; ++k) {
-        const std::size_t node = member_[k];
+      for (std::size_t k = basis_.member_first[aggregate]; k < basis_.member_first[aggregate + 1];
+           ++k) {
+        const std::size_t node = basis_.member[k];
         const auto i = static_cast<long>(node);
         const auto& phi = basis_.value[node];
         for (int m = 0; m < basis_.modes(j); ++m)
@@ -559,7 +554,6 @@ class CoupledCoarse {
  private:
   bool symmetric_;
   CoarseBasis basis_;
-  std::vector<std::size_t> member_first_, member_;  // aggregate_members of basis_
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
   bool usable_ = false;

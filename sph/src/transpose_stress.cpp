@@ -263,8 +263,8 @@ void TransposeStress::divergence_image(const CoarseBasis& basis,
                                        double scale, CoarseBlocks& blocks) const {
   const std::size_t n = fluid_count_;
   const int nc = basis.aggregates();
-  std::vector<std::size_t> first, member;
-  aggregate_members(basis, first, member);
+  const std::vector<std::size_t>& first = basis.member_first;
+  const std::vector<std::size_t>& member = basis.member;
   // Pass 2 per aggregate I and member a: (T phi_J,m')_a for every basis function reaching a,
   // projected on the basis functions phi_I,m of a into the 4 x 4 block (I, J).
   struct Image {

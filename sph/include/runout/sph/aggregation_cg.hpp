@@ -84,11 +84,13 @@ using BlockOperator = std::function<void(const Eigen::MatrixXd&, Eigen::MatrixXd
 // [n, 2n) the y or z component): the constants (1, 0) and (0, 1) and, for an aggregate of at
 // least two distinct positions, the rotation (-y', x') and the dilatation (x', y') about its
 // centroid, scaled by its rms radius. `value[i]` holds the (x, y) values at node i of its
-// aggregate's basis functions, in that order.
+// aggregate's basis functions, in that order. The members of aggregate J are
+// member[member_first[J] .. member_first[J + 1]), in ascending order.
 struct CoarseBasis {
   std::vector<int> aggregate;
   std::vector<long> first;
   std::vector<std::array<double, 8>> value;
+  std::vector<std::size_t> member_first, member;
   int aggregates() const { return static_cast<int>(first.size()) - 1; }
   long columns() const { return first.back(); }
   int modes(int j) const { return static_cast<int>(first[j + 1] - first[j]); }
@@ -97,9 +99,6 @@ struct CoarseBasis {
 // That basis on the aggregates of `matrix` (solve_spd's aggregation); without positions (n x 2),
 // the constants only.
 CoarseBasis coupled_coarse_basis(const RowMajorSparse& matrix, const Eigen::MatrixXd* positions);
-// The members of every aggregate J, member[first[J] .. first[J + 1]) in ascending order.
-void aggregate_members(const CoarseBasis& basis, std::vector<std::size_t>& first,
-                       std::vector<std::size_t>& member);
 // A coarse matrix P2^T K P2 by aggregate blocks: rows[I] lists the blocks (J, value) with the entry
 // (first[I] + m, first[J] + m') at value[4 m + m'].
 struct CoarseBlock {
