@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# sqrt without the errno check: the same values (doc/decisions/0033-inner-loops-same-values-fewer-cycles.md)
+add_compile_options(-fno-math-errno)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # -DRUNOUT_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++: only the case loader's fuzz target (tests/fuzz/).

@@ -79,28 +79,39 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
   }
 
   const double radius2 = radius * radius;
+  // The neighbours of `target` in ascending index, in out[0, count); returns count. `out` only
+  // grows, to hold every candidate: each is stored and the count advances only for an accepted
+  // one, branch-free, for acceptance (about a third of the candidates) follows no pattern a
+  // branch predictor could learn (the dam break spent 28 % of its time here with a branch, 17 %
+  // without; benchmarks/README.md).
   auto gather = [&](std::size_t target, std::vector<std::uint32_t>& out) {
-    out.clear();
     const Vec2 p = points[target];
     long cx, cy;
     cell_of(p, cx, cy);
+    std::size_t count = 0;
     // The cells (cx-1 .. cx+1, jy) of one row are consecutive, so are their points.
     const long row_first = std::max(0L, cx - 1), row_last = std::min(nx - 1, cx + 1);
     for (long jy = std::max(0L, cy - 1); jy <= std::min(ny - 1, cy + 1); ++jy) {
       const std::size_t first = cell_start[static_cast<std::size_t>(jy * nx + row_first)];
       const std::size_t last = cell_start[static_cast<std::size_t>(jy * nx + row_last + 1)];
+      if (out.size() < count + (last - first)) out.resize(2 * (count + (last - first)));
+      std::uint32_t* slot = out.data();
       for (std::size_t k = first; k < last; ++k) {
         const Vec2 d = p - sorted_position[k];
-        if (d.x * d.x + d.y * d.y < radius2 && sorted[k] != target) out.push_back(sorted[k]);
+        slot[count] = sorted[k];
+        count += static_cast<std::size_t>(d.x * d.x + d.y * d.y < radius2) &
+                 static_cast<std::size_t>(sorted[k] != target);
       }
     }
-    // Ascending index. Insertion sort: the nine runs are each ascending already.
-    for (std::size_t i = 1; i < out.size(); ++i) {
+    // Ascending index. Insertion sort: the nine runs are each ascending already. (A branch-free
+    // pairwise merge of the nine runs was slower: 11.4 s against 10.5 s for the dam break.)
+    for (std::size_t i = 1; i < count; ++i) {
       const std::uint32_t value = out[i];
       std::size_t j = i;
       for (; j > 0 && out[j - 1] > value; --j) out[j] = out[j - 1];
       out[j] = value;
     }
+    return count;
   };
 
   // One gather per target: each thread gathers a contiguous block of targets into its own
@@ -120,9 +131,9 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
 #pragma omp for schedule(static)
     for (long t = 0; t < n; ++t) {
       if (block_first < 0) block_first = t;
-      gather(first_target + static_cast<std::size_t>(t), buffer);
-      list.offsets[static_cast<std::size_t>(t) + 1] = buffer.size();
-      block.insert(block.end(), buffer.begin(), buffer.end());
+      const std::size_t count = gather(first_target + static_cast<std::size_t>(t), buffer);
+      list.offsets[static_cast<std::size_t>(t) + 1] = count;
+      block.insert(block.end(), buffer.begin(), buffer.begin() + static_cast<long>(count));
     }
 #pragma omp single
     {

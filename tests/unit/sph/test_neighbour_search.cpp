@@ -4,11 +4,32 @@
 
 #include <omp.h>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "runout/sph/neighbour_search.hpp"
 
 using runout::sph::Vec2;
+
+namespace {
+
+// The neighbours of every target by brute force: ascending index, self excluded.
+void expect_brute_force(const std::vector<Vec2>& points, const runout::sph::NeighbourList& list,
+                        std::size_t first, std::size_t count, double radius) {
+  for (std::size_t t = first; t < first + count; ++t) {
+    std::vector<std::size_t> expected;
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      if (j == t) continue;
+      const Vec2 d = points[t] - points[j];
+      if (d.x * d.x + d.y * d.y < radius * radius) expected.push_back(j);
+    }
+    const std::vector<std::size_t> found(list.indices.begin() + static_cast<long>(list.begin(t)),
+                                         list.indices.begin() + static_cast<long>(list.end(t)));
+    ASSERT_EQ(found, expected) << "target " << t;
+  }
+}
+
+}  // namespace
 
 TEST(NeighbourSearch, MatchesBruteForce) {
   std::mt19937 generator(42);
@@ -20,19 +41,30 @@ TEST(NeighbourSearch, MatchesBruteForce) {
   const int saved = omp_get_max_threads();
   for (int threads = 1; threads <= 3; ++threads) {  // one gather per target, blocks per thread
     omp_set_num_threads(threads);
-    const auto list = runout::sph::find_neighbours(points, first, count, radius);
-    for (std::size_t t = first; t < first + count; ++t) {
-      std::vector<std::size_t> expected;
-      for (std::size_t j = 0; j < points.size(); ++j) {
-        if (j == t) continue;
-        const Vec2 d = points[t] - points[j];
-        if (d.x * d.x + d.y * d.y < radius * radius) expected.push_back(j);
-      }
-      const std::vector<std::size_t> found(list.indices.begin() + static_cast<long>(list.begin(t)),
-                                           list.indices.begin() + static_cast<long>(list.end(t)));
-      ASSERT_EQ(found, expected) << "target " << t << ", " << threads
-                                 << " threads";  // sorted ascending, self excluded
-    }
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    expect_brute_force(points, runout::sph::find_neighbours(points, first, count, radius), first,
+                       count, radius);
   }
   omp_set_num_threads(saved);
+}
+
+// The gather keeps its candidate buffer from one target and one call to the next and grows it
+// when a block of cells holds more candidates than any before: a sparse cloud first, then a
+// cluster of 600 points in one cell (every one a neighbour of every other, with duplicates at
+// the same position), searched again by the same NeighbourSearch.
+TEST(NeighbourSearch, ReusedSearchGrowsItsBuffersForADenseCluster) {
+  std::mt19937 generator(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double radius = 0.05;
+  std::vector<Vec2> points(300);
+  for (auto& p : points) p = {u(generator), u(generator)};
+  runout::sph::NeighbourSearch search;
+  runout::sph::NeighbourList list;
+  search.find(points, 0, points.size(), radius, list);
+  expect_brute_force(points, list, 0, points.size(), radius);
+  for (int i = 0; i < 600; ++i)
+    points.push_back({0.5 + 0.01 * u(generator), 0.5 + (i % 3 == 0 ? 0.0 : 0.01 * u(generator))});
+  search.find(points, 0, points.size(), radius, list);
+  expect_brute_force(points, list, 0, points.size(), radius);
+  EXPECT_GE(list.end(points.size() - 1) - list.begin(points.size() - 1), 599u);
 }

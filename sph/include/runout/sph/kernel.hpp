@@ -21,7 +21,10 @@ namespace runout::sph {
 class CubicSplineKernel {
  public:
   explicit CubicSplineKernel(double smoothing_length)
-      : h_(smoothing_length), sigma_(10.0 / (7.0 * M_PI * smoothing_length * smoothing_length)) {}
+      : h_(smoothing_length),
+        sigma_(10.0 / (7.0 * M_PI * smoothing_length * smoothing_length)),
+        inner_slope_(sigma_ / h_),
+        outer_slope_(-0.75 * sigma_ / h_) {}
 
   double smoothing_length() const { return h_; }
   double support_radius() const { return 2.0 * h_; }
@@ -40,10 +43,10 @@ class CubicSplineKernel {
   // dW/dr [1/m^3] (<= 0)
   double derivative(double r) const {
     const double q = r / h_;
-    if (q < 1.0) return sigma_ / h_ * (-3.0 * q + 2.25 * q * q);
+    if (q < 1.0) return inner_slope_ * (-3.0 * q + 2.25 * q * q);
     if (q < 2.0) {
       const double t = 2.0 - q;
-      return -0.75 * sigma_ / h_ * t * t;
+      return outer_slope_ * t * t;
     }
     return 0.0;
   }
@@ -58,6 +61,11 @@ class CubicSplineKernel {
  private:
   double h_;
   double sigma_;
+  // sigma_2 / h and -0.75 sigma_2 / h, divided once: the members are doubles, so a loop that
+  // stores doubles could not keep them in registers and divided again for every pair. The same
+  // quotients as the formula's left-to-right evaluation, so the same values to the bit.
+  double inner_slope_;
+  double outer_slope_;
 };
 
 }  // namespace runout::sph
