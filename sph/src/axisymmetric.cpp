@@ -2,6 +2,8 @@
 
 #include "runout/sph/axisymmetric.hpp"
 
+#include "runout/sph/pair_kernel.hpp"
+
 namespace runout::sph {
 
 std::vector<double> ring_density(const std::vector<Vec2>& points, const NeighbourList& neighbours,
@@ -10,6 +12,7 @@ std::vector<double> ring_density(const std::vector<Vec2>& points, const Neighbou
                                  const CubicSplineKernel& kernel) {
   std::vector<double> density(fluid_count);
   const long n = static_cast<long>(fluid_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -17,7 +20,7 @@ std::vector<double> ring_density(const std::vector<Vec2>& points, const Neighbou
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= real_count) continue;
-      sum += ring_mass[b] * kernel.value(norm(points[a] - points[b]));
+      sum += ring_mass[b] * pair.value(k, a, b);
     }
     density[a] = sum / points[a].x;
   }

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "runout/sph/pair_kernel.hpp"
+
 namespace runout::sph {
 
 std::vector<double> kernel_density(const std::vector<Vec2>& points, const NeighbourList& neighbours,
@@ -11,6 +13,7 @@ std::vector<double> kernel_density(const std::vector<Vec2>& points, const Neighb
                                    const CubicSplineKernel& kernel) {
   std::vector<double> density(fluid_count);
   const long n = static_cast<long>(fluid_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -18,7 +21,7 @@ std::vector<double> kernel_density(const std::vector<Vec2>& points, const Neighb
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= real_count) continue;
-      sum += kernel.value(norm(points[a] - points[b]));
+      sum += pair.value(k, a, b);
     }
     density[a] = mass * sum;
   }

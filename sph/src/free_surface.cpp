@@ -2,6 +2,8 @@
 
 #include "runout/sph/free_surface.hpp"
 
+#include "runout/sph/pair_kernel.hpp"
+
 namespace runout::sph {
 
 std::vector<char> detect_free_surface(const std::vector<Vec2>& points,
@@ -12,6 +14,7 @@ std::vector<char> detect_free_surface(const std::vector<Vec2>& points,
   std::vector<char> surface(fluid_count, 0);
   const double h = kernel.smoothing_length();
   const long n = static_cast<long>(fluid_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -20,7 +23,7 @@ std::vector<char> detect_free_surface(const std::vector<Vec2>& points,
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= real_count) continue;
-      gradient_sum += volume[b] * kernel.gradient(points[a] - points[b]);
+      gradient_sum += volume[b] * pair.gradient(k, a, b);
       if (b < fluid_count) ++count;
     }
     if (count < parameters.min_neighbours) {

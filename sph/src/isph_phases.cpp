@@ -10,6 +10,7 @@
 #include "runout/sph/density.hpp"
 #include "runout/sph/free_surface.hpp"
 #include "runout/sph/isph_solver.hpp"
+#include "runout/sph/pair_kernel.hpp"
 #include "runout/sph/shifting.hpp"
 
 namespace runout::sph {
@@ -173,6 +174,7 @@ void ProjectionPhase::velocity_divergence(const StepContext& context, const Poin
   const std::vector<Vec2>& v = predictor.velocity_star;
   divergence_.assign(nf, 0.0);
   const long nl = static_cast<long>(nf);
+  const PairKernel pair(list, points, context.kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < nl; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -181,7 +183,7 @@ void ProjectionPhase::velocity_divergence(const StepContext& context, const Poin
       const std::size_t b = list.indices[k];
       if (b >= nr) continue;
       const Vec2 vb = b < nf ? v[b] : Vec2{};
-      sum += dot(vb - v[a], context.kernel.gradient(points[a] - points[b]));
+      sum += dot(vb - v[a], pair.gradient(k, a, b));
     }
     divergence_[a] = context.metric.mass * sum / surface.density_star[a];
   }

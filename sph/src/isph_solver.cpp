@@ -178,7 +178,6 @@ void IsphSolver::check_viscous(const LinearSolveReport& report) const {
 // x* (point_cloud.hpp).
 StepStatistics IsphSolver::step(double dt) {
   StepStatistics stats;
-  const double radius = kernel_.support_radius();
   const double speed = courant_speed();  // U [m/s]: the mixed source relaxes at U / h
   const StepContext context{scene_,  options_, kernel_, metric_, reference_density_,
                             source_, dt,       speed};
@@ -186,7 +185,7 @@ StepStatistics IsphSolver::step(double dt) {
 
   // 1. At x^n: the cloud, rho^n, D^n, eta^n.
   auto start = Clock::now();
-  build_point_cloud(cloud_, position_, scene_, metric_, radius, CloudOptions{}, search_);
+  build_point_cloud(cloud_, position_, scene_, metric_, kernel_, CloudOptions{}, search_);
   cloud_.set_velocity(velocity_);
   timers_.neighbours += seconds_since(start);
   start = Clock::now();
@@ -202,7 +201,7 @@ StepStatistics IsphSolver::step(double dt) {
   CloudOptions star;
   star.mirrors = true;
   star.wall_neighbours = options_.ppe.pressure_gradient == PressureGradientKind::symmetric;
-  build_point_cloud(cloud_star_, predictor_.position_star, scene_, metric_, radius, star, search_);
+  build_point_cloud(cloud_star_, predictor_.position_star, scene_, metric_, kernel_, star, search_);
   timers_.neighbours += seconds_since(start);
   start = Clock::now();
   surface_.run(context, cloud_star_, free_surface_);

@@ -24,6 +24,10 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
   list.first_target = first_target;
   list.offsets.assign(target_count + 1, 0);
   list.indices.clear();
+  list.kernel_points = nullptr;  // a new list: any kernel table is stale
+  list.distance.clear();
+  list.kernel_value.clear();
+  list.kernel_slope.clear();
   if (points.empty() || target_count == 0) return;
   if (points.size() >= (std::size_t{1} << 32))
     throw std::runtime_error("neighbour search: more than 2^32 points");

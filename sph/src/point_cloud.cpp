@@ -2,6 +2,7 @@
 
 #include "runout/sph/point_cloud.hpp"
 
+#include "runout/sph/pair_kernel.hpp"
 #include "runout/sph/pressure_projection.hpp"
 
 namespace runout::sph {
@@ -99,8 +100,9 @@ void set_masses(PointCloud& cloud, const Metric& metric) {
 }  // namespace
 
 void build_point_cloud(PointCloud& cloud, const std::vector<Vec2>& particles, const Scene& scene,
-                       const Metric& metric, double radius, CloudOptions options,
+                       const Metric& metric, const CubicSplineKernel& kernel, CloudOptions options,
                        NeighbourSearch& search) {
+  const double radius = kernel.support_radius();
   const GhostSet ghosts = ghosts_of(particles, scene, radius);
   cloud.particle_count = particles.size();
   cloud.ghost_count = ghosts.parent.size();
@@ -124,6 +126,7 @@ void build_point_cloud(PointCloud& cloud, const std::vector<Vec2>& particles, co
   cloud.mirror_count = cloud.mirror_parent.size();
   set_masses(cloud, metric);
   search.find(cloud.position, 0, cloud.particle_count, radius, cloud.neighbours);
+  evaluate_pair_kernel(cloud.position, kernel, cloud.neighbours);
   if (options.wall_neighbours)
     search.find(cloud.position, cloud.walls().begin, cloud.wall_count, radius,
                 cloud.wall_neighbours);

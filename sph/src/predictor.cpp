@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "runout/sph/aggregation_cg.hpp"
+#include "runout/sph/pair_kernel.hpp"
 #include "runout/sph/sparse_rows.hpp"
 #include "runout/sph/transpose_stress.hpp"
 
@@ -21,6 +22,7 @@ std::vector<Vec2> stress_acceleration(const std::vector<Vec2>& points,
   std::vector<Vec2> acceleration(fluid_count);
   const bool corrected = !correction.empty();
   const long n = static_cast<long>(fluid_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -29,7 +31,7 @@ std::vector<Vec2> stress_acceleration(const std::vector<Vec2>& points,
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= real_count) continue;
-      Vec2 g = kernel.gradient(points[a] - points[b]);
+      Vec2 g = pair.gradient(k, a, b);
       if (corrected) {
         const Tensor2& lb = b < fluid_count ? correction[b] : correction[a];
         g = 0.5 * ((correction[a] + lb) * g);
@@ -60,6 +62,7 @@ void assemble_viscous_rows(const std::vector<Vec2>& points, const NeighbourList&
   const std::size_t ghost_end = n + layout.ghost_count;
   const double ghost_sign_x = layout.reflected ? -1.0 : 1.0;
   const long nl = static_cast<long>(n);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < nl; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -68,10 +71,9 @@ void assemble_viscous_rows(const std::vector<Vec2>& points, const NeighbourList&
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= real_count) continue;
-      const Vec2 x_ab = points[a] - points[b];
-      const double r = norm(x_ab);
+      const double r = pair.distance(k, a, b);
       if (r <= 0.0) continue;
-      const double f = r * kernel.derivative(r);  // F_ab < 0
+      const double f = r * pair.slope(k, r);  // F_ab < 0
       const bool is_fluid = b < n;
       const bool is_ghost = b >= n && b < ghost_end;
       const double eta_b = is_fluid   ? viscosity[b]

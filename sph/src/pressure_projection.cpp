@@ -3,6 +3,7 @@
 #include "runout/sph/pressure_projection.hpp"
 
 #include "runout/sph/aggregation_cg.hpp"
+#include "runout/sph/pair_kernel.hpp"
 #include "runout/sph/sparse_rows.hpp"
 #include "runout/sph/stress.hpp"
 
@@ -94,6 +95,7 @@ void wall_gravity_compression(const PointCloud& cloud, const Metric& metric, Vec
   const bool axisymmetric = metric.axisymmetric;
   compression.assign(cloud.particle_count, 0.0);
   const long n = static_cast<long>(cloud.particle_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -102,7 +104,7 @@ void wall_gravity_compression(const PointCloud& cloud, const Metric& metric, Vec
       const std::size_t w = neighbours.indices[k];
       if (!walls.contains(w)) continue;
       const double mass_w = axisymmetric ? cloud.ring_mass[w] : metric.mass;
-      sum += mass_w * dot(kernel.gradient(points[a] - points[w]), displacement);
+      sum += mass_w * dot(pair.gradient(k, a, w), displacement);
     }
     compression[a] = axisymmetric ? sum / points[a].x : sum;
   }
@@ -164,6 +166,7 @@ void assemble_rows(const PointCloud& cloud, const Metric& metric, const CubicSpl
   system.rhs.resize(system.unknowns);
   system.guess.resize(system.unknowns);
   const long nl = static_cast<long>(n);
+  const PairKernel pair(list, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < nl; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -179,10 +182,9 @@ void assemble_rows(const PointCloud& cloud, const Metric& metric, const CubicSpl
       // (kept only with PpeParameters::own_mirror_offset, see the header).
       const bool own_mirror = b == a;
       if (own_mirror && !in.own_mirror_offset) continue;
-      const Vec2 x_ab = points[a] - points[j];
-      const double r = norm(x_ab);
+      const double r = pair.distance(k, a, j);
       if (r <= 0.0) continue;
-      const double f = r * kernel.derivative(r);  // F_ab
+      const double f = r * pair.slope(k, r);  // F_ab
       const double sum_rho = rho[a] + rho[b];
       // Axisymmetric: mu_b w_ab in place of m (see the header).
       const double mass_b =
@@ -353,6 +355,7 @@ void pressure_acceleration(const PointCloud& cloud, const Metric& metric,
   const bool axisymmetric = metric.axisymmetric;
   acceleration.resize(cloud.particle_count);
   const long n = static_cast<long>(cloud.particle_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -363,7 +366,7 @@ void pressure_acceleration(const PointCloud& cloud, const Metric& metric,
       if (b >= real_count) continue;
       const double pb = pressure[b] / (density[b] * density[b]);
       const double mass_b = axisymmetric ? planar_mass[b] : 1.0;
-      sum += (mass_b * (pb + pa)) * kernel.gradient(points[a] - points[b]);
+      sum += (mass_b * (pb + pa)) * pair.gradient(k, a, b);
     }
     acceleration[a] = (axisymmetric ? -1.0 : -metric.mass) * sum;
   }
@@ -387,6 +390,7 @@ std::vector<Vec2> mirrored_pressure_acceleration(
     const CubicSplineKernel& kernel) {
   std::vector<Vec2> acceleration(fluid_count);
   const long n = static_cast<long>(fluid_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -394,7 +398,7 @@ std::vector<Vec2> mirrored_pressure_acceleration(
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= fluid_count && b < real_count) continue;  // dummies: replaced by the mirrors
-      sum += (volume[b] * (pressure[b] - pressure[a])) * kernel.gradient(points[a] - points[b]);
+      sum += (volume[b] * (pressure[b] - pressure[a])) * pair.gradient(k, a, b);
     }
     acceleration[a] = (-1.0 / density[a]) * (correction[a] * sum);
   }

@@ -8,6 +8,8 @@
 
 #include "runout/common/rheology/mu_i.hpp"
 
+#include "runout/sph/pair_kernel.hpp"
+
 namespace runout::sph {
 
 namespace rh = common::rheology;
@@ -37,6 +39,7 @@ std::vector<Tensor2> bonet_lok_correction(const std::vector<Vec2>& points,
                                           double minimum_determinant) {
   std::vector<Tensor2> correction(fluid_count, identity_tensor());
   const long n = static_cast<long>(fluid_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -47,7 +50,7 @@ std::vector<Tensor2> bonet_lok_correction(const std::vector<Vec2>& points,
       const bool is_mirror = b >= real_count;
       if (selection == CorrectionNeighbours::real_particles ? is_mirror : is_dummy) continue;
       const Vec2 x_ba = points[b] - points[a];
-      const Vec2 g = volume[b] * kernel.gradient(points[a] - points[b]);
+      const Vec2 g = volume[b] * pair.gradient(k, a, b);
       m.xx += x_ba.x * g.x;
       m.xy += x_ba.x * g.y;
       m.yx += x_ba.y * g.x;
@@ -76,6 +79,7 @@ std::vector<Tensor2> strain_rate(const std::vector<Vec2>& points, const std::vec
   std::vector<Tensor2> rate(fluid_count);
   const bool corrected = !correction.empty();
   const long n = static_cast<long>(fluid_count);
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < n; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
@@ -83,7 +87,7 @@ std::vector<Tensor2> strain_rate(const std::vector<Vec2>& points, const std::vec
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
       if (b >= real_count) continue;
-      Vec2 g = kernel.gradient(points[a] - points[b]);
+      Vec2 g = pair.gradient(k, a, b);
       if (corrected) g = correction[a] * g;
       const Vec2 dv = velocity[b] - velocity[a];
       const double v = volume[b];

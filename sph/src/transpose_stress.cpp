@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "runout/sph/pair_kernel.hpp"
 #include "runout/sph/predictor.hpp"
 
 namespace runout::sph {
@@ -34,12 +35,13 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
   const long nl = static_cast<long>(n);
   // Per pair: (mu_b / rho_a) grad_a W_ab for the gradient, mu_b grad_a W_ab for the divergence;
   // points beyond real_count (none in the step's lists) and the target itself weigh nothing.
+  const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < nl; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
     for (std::size_t k = neighbours.begin(a); k < neighbours.end(a); ++k) {
       const std::size_t b = neighbours.indices[k];
-      const Vec2 g = b < real_count && b != a ? kernel.gradient(points[a] - points[b]) : Vec2{};
+      const Vec2 g = b < real_count && b != a ? pair.gradient(k, a, b) : Vec2{};
       const double mass = b < real_count ? planar_mass[b] : 0.0;
       gradient_weight_[k] = (mass / density[a]) * g;
       divergence_weight_[k] = mass * g;

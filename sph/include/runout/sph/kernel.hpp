@@ -51,6 +51,23 @@ class CubicSplineKernel {
     return 0.0;
   }
 
+  // W(r) and dW/dr(r) together, with one division and one branch: the same expressions as
+  // value() and derivative(), so the same values to the bit (pair_kernel.hpp tabulates both).
+  void value_and_derivative(double r, double& w, double& dw_dr) const {
+    const double q = r / h_;
+    if (q < 1.0) {
+      w = sigma_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      dw_dr = inner_slope_ * (-3.0 * q + 2.25 * q * q);
+    } else if (q < 2.0) {
+      const double t = 2.0 - q;
+      w = sigma_ * 0.25 * t * t * t;
+      dw_dr = outer_slope_ * t * t;
+    } else {
+      w = 0.0;
+      dw_dr = 0.0;
+    }
+  }
+
   // grad_a W_ab for x_ab = x_a - x_b [1/m^3]; zero at r = 0.
   Vec2 gradient(Vec2 x_ab) const {
     const double r = norm(x_ab);

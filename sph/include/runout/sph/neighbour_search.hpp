@@ -22,6 +22,13 @@ struct NeighbourList {
   // fewer than 2^32 points: NeighbourSearch::find refuses more).
   std::vector<std::uint32_t> indices;
 
+  // The kernel at every entry, r_ab, W(r_ab) and dW/dr(r_ab), when the list's owner has evaluated
+  // it for the positions `kernel_points` (evaluate_pair_kernel, pair_kernel.hpp); empty after
+  // every search.
+  const std::vector<Vec2>* kernel_points = nullptr;
+  double kernel_smoothing_length = 0.0;
+  std::vector<double> distance, kernel_value, kernel_slope;
+
   std::size_t begin(std::size_t target) const { return offsets[target - first_target]; }
   std::size_t end(std::size_t target) const { return offsets[target - first_target + 1]; }
   std::size_t pair_count() const { return indices.size(); }

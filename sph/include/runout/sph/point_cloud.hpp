@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "runout/sph/ghost_particles.hpp"
+#include "runout/sph/kernel.hpp"
 #include "runout/sph/neighbour_search.hpp"
 #include "runout/sph/predictor.hpp"
 #include "runout/sph/scene.hpp"
@@ -62,7 +63,7 @@ struct PointCloud {
   // Per summed point: the ring mass (axisymmetric; planar: empty) and the planar mass mu = m / r
   // (planar: m).
   std::vector<double> ring_mass, planar_mass;
-  NeighbourList neighbours;       // targets: the particles, over every point
+  NeighbourList neighbours;       // targets: the particles, over every point; with its kernel table
   NeighbourList wall_neighbours;  // targets: the dummies (the Adami wall pressure), if asked for
   std::size_t particle_count = 0, ghost_count = 0, wall_count = 0, mirror_count = 0;
 
@@ -99,10 +100,11 @@ struct CloudOptions {
 };
 
 // The cloud of `particles` in `scene`: ghosts (axis ghosts when axisymmetric, periodic images
-// with Scene::periodic_length > 0), dummies, optionally mirrors, the masses of `metric`, and the
-// neighbour lists within `radius`. The one set-up of the step's points, at x^n and at x*.
+// with Scene::periodic_length > 0), dummies, optionally mirrors, the masses of `metric`, the
+// neighbour lists within the kernel's support, and the kernel of every pair of the particles'
+// list (pair_kernel.hpp). The one set-up of the step's points, at x^n and at x*.
 void build_point_cloud(PointCloud& cloud, const std::vector<Vec2>& particles, const Scene& scene,
-                       const Metric& metric, double radius, CloudOptions options,
+                       const Metric& metric, const CubicSplineKernel& kernel, CloudOptions options,
                        NeighbourSearch& search);
 
 }  // namespace runout::sph
