@@ -68,3 +68,19 @@ TEST(NeighbourSearch, ReusedSearchGrowsItsBuffersForADenseCluster) {
   expect_brute_force(points, list, 0, points.size(), radius);
   EXPECT_GE(list.end(points.size() - 1) - list.begin(points.size() - 1), 599u);
 }
+
+// The SPH configuration: a lattice of spacing dx with the support radius 2.6 dx (h = 1.3 dx), far
+// from the origin (x ~ 1e3 m, so that (x - xmin) / cell rounds), slightly disturbed: pairs at
+// distances just under the radius straddle the cell rows and columns.
+TEST(NeighbourSearch, MatchesBruteForceOnAFarLattice) {
+  std::mt19937 generator(11);
+  std::uniform_real_distribution<double> jitter(-1e-9, 1e-9);
+  const double dx = 1e-3, radius = 2.6 * dx;
+  std::vector<Vec2> points;
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 40; ++i)
+      points.push_back({1e3 + i * dx + jitter(generator), 2e2 + j * dx + jitter(generator)});
+  const runout::sph::NeighbourList list =
+      runout::sph::find_neighbours(points, 0, points.size(), radius);
+  expect_brute_force(points, list, 0, points.size(), radius);
+}
