@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "runout/sph/double_pair.hpp"
 #include "runout/sph/pair_kernel.hpp"
 #include "runout/sph/predictor.hpp"
 
@@ -51,7 +52,7 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
                   std::all_of(planar_mass.begin(), planar_mass.begin() + static_cast<long>(n),
                               [&](double m) { return m == planar_mass[0]; });
   point_velocity_.assign(real_count, Vec2{});
-  point_stress_.assign(real_count, Tensor2{});  // dummies keep S = 0
+  point_stress_.assign(2 * real_count, broadcast(0.0));  // dummies keep S = 0
   if (layout.axisymmetric) {
     extra_.resize(n);
     point_radial_rate_.assign(real_count, 0.0);  // dummies keep phi = 0
@@ -81,49 +82,60 @@ void TransposeStress::apply(const Eigen::MatrixXd& velocity, Eigen::MatrixXd& ac
   }
   // Pass 1: S_T = eta (grad v)^T - q I per fluid particle, q the bulk part (header), stored as
   // S_T / rho^2, and the axisymmetric extra terms of eta (grad v)^T, eta grad phi.
+  // The rows (g_xx, g_xy) and (g_yx, g_yy) of the gradient are summed as pairs (double_pair.hpp).
+  DoublePair* stress = point_stress_.data();
 #pragma omp parallel for schedule(static)
   for (long ic = 0; ic < nl; ++ic) {
     const std::size_t c = static_cast<std::size_t>(ic);
     const Vec2 vc = point_velocity_[c];
     const double phi = axisymmetric ? point_radial_rate_[c] : 0.0;
-    double gxx = 0.0, gxy = 0.0, gyx = 0.0, gyy = 0.0;  // g_ij = d_j v_i
+    DoublePair gx = broadcast(0.0),
+               gy = broadcast(0.0);  // (g_xx, g_xy), (g_yx, g_yy); g_ij = d_j v_i
     Vec2 phi_gradient{};
     for (std::size_t k = neighbours_.begin(c); k < neighbours_.end(c); ++k) {
       const std::size_t d = neighbours_.indices[k];
       const Vec2 dv = point_velocity_[d] - vc;
-      const Vec2 w = gradient_weight_[k];
-      gxx += dv.x * w.x;
-      gxy += dv.x * w.y;
-      gyx += dv.y * w.x;
-      gyy += dv.y * w.y;
-      if (axisymmetric) phi_gradient += (point_radial_rate_[d] - phi) * w;
+      const DoublePair w = load_pair(&gradient_weight_[k].x);
+      gx += broadcast(dv.x) * w;
+      gy += broadcast(dv.y) * w;
+      if (axisymmetric) phi_gradient += (point_radial_rate_[d] - phi) * gradient_weight_[k];
     }
+    const double gxx = gx[0], gxy = gx[1], gyx = gy[0], gyy = gy[1];
     const double eta = viscosity_[c];
     // q = eta div v, with the hoop rate v_r / r = phi in the axisymmetric divergence (header).
     const double bulk = eta * (gxx + gyy + phi);
     if (axisymmetric) extra_[c] = eta * phi_gradient;
-    point_stress_[c] =
-        inverse_density2_[c] * Tensor2{eta * gxx - bulk, eta * gyx, eta * gxy, eta * gyy - bulk};
+    // S_T / rho^2 = (xx, xy; yx, yy) = (eta g_xx - q, eta g_yx; eta g_xy, eta g_yy - q) / rho^2,
+    // stored by columns: (xx, yx), then (xy, yy).
+    const double inverse_density2 = inverse_density2_[c];
+    stress[2 * c] = pair_of(inverse_density2 * (eta * gxx - bulk), inverse_density2 * (eta * gxy));
+    stress[2 * c + 1] =
+        pair_of(inverse_density2 * (eta * gyx), inverse_density2 * (eta * gyy - bulk));
   }
-  // Ghosts: the parent's S / rho^2, R S R for an axis ghost (R = diag(-1, 1)).
+  // Ghosts: the parent's S / rho^2, R S R for an axis ghost (R = diag(-1, 1): xy and yx change
+  // sign).
   for (std::size_t g = n; g < ghost_end_; ++g) {
-    const Tensor2& s = point_stress_[(*ghost_parent_)[g - n]];
-    point_stress_[g] = reflected_ ? Tensor2{s.xx, -s.xy, -s.yx, s.yy} : s;
+    const std::size_t p = (*ghost_parent_)[g - n];
+    const DoublePair sign = reflected_ ? pair_of(1.0, -1.0) : broadcast(1.0);
+    stress[2 * g] = stress[2 * p] * sign;
+    stress[2 * g + 1] = stress[2 * p + 1] * DoublePair{sign[1], sign[0]};
   }
   double* ax = acceleration.data();
   double* ay = ax + acceleration.rows();
-  // Pass 2: (T v)_a = sum_b mu_b (S_a/rho_a^2 + S_b/rho_b^2) . grad_a W_ab (+ axisymmetric terms).
+  // Pass 2: (T v)_a = sum_b mu_b (S_a/rho_a^2 + S_b/rho_b^2) . grad_a W_ab (+ axisymmetric terms):
+  // (x, y) += (column x of S_a + S_b) w_x + (column y) w_y, both components at once.
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < nl; ++ia) {
     const std::size_t a = static_cast<std::size_t>(ia);
-    const Tensor2 sa = point_stress_[a];
-    double sx = 0.0, sy = 0.0;
+    const DoublePair column_x = stress[2 * a], column_y = stress[2 * a + 1];
+    DoublePair sum = broadcast(0.0);
     for (std::size_t k = neighbours_.begin(a); k < neighbours_.end(a); ++k) {
-      const Tensor2& sb = point_stress_[neighbours_.indices[k]];
+      const std::size_t b = neighbours_.indices[k];
       const Vec2 w = divergence_weight_[k];
-      sx += (sa.xx + sb.xx) * w.x + (sa.xy + sb.xy) * w.y;
-      sy += (sa.yx + sb.yx) * w.x + (sa.yy + sb.yy) * w.y;
+      sum += (column_x + stress[2 * b]) * broadcast(w.x) +
+             (column_y + stress[2 * b + 1]) * broadcast(w.y);
     }
+    double sx = sum[0], sy = sum[1];
     if (!radius_.empty()) {
       sx += inverse_density_[a] * extra_[a].x;
       sy += inverse_density_[a] * extra_[a].y;

@@ -43,6 +43,7 @@
 #include <Eigen/SparseCore>
 
 #include "runout/sph/aggregation_cg.hpp"
+#include "runout/sph/double_pair.hpp"
 #include "runout/sph/kernel.hpp"
 #include "runout/sph/neighbour_search.hpp"
 
@@ -83,7 +84,7 @@ class TransposeStress {
   std::vector<double> radius_;            // r_a of the fluid particles (axisymmetric), else empty
   // Scratch of apply, over every point up to real_count (dummies: v = 0, S = 0).
   mutable std::vector<Vec2> point_velocity_;
-  mutable std::vector<Tensor2> point_stress_;      // S_T / rho^2
+  mutable std::vector<DoublePair> point_stress_;   // S_T / rho^2 by columns: (xx, yx), (xy, yy)
   mutable std::vector<Vec2> extra_;                // axisymmetric extra terms per fluid particle
   mutable std::vector<double> point_radial_rate_;  // phi = v_r / r per point (axisymmetric)
 
