@@ -17,7 +17,7 @@ namespace {
 
 // Measured (doc/decisions/0027-memory-estimate-at-load.md): VmHWM of `runout run` at two sizes.
 constexpr double sph_fixed_bytes = 16e6;
-constexpr double sph_bytes_per_particle = 8.5e3;  // with the coupled viscous preconditioner
+constexpr double sph_bytes_per_particle = 9.5e3;  // with the coupled viscous step and pair table
 constexpr double sph_bytes_per_sample = 32.0;     // 4 doubles (station_profiles.hpp)
 constexpr double sh_fixed_bytes = 18e6;
 constexpr double sh_bytes_per_cell = 460.0;

@@ -11,12 +11,13 @@ namespace runout::sweep {
 namespace {
 
 // Measured 2026-12-18 (benchmarks/README.md, "Issue #14"): the granular collapse at 1 mm, one
-// thread, 1.11e5 particle-steps/s, and 1.27x from a second thread; memory 8.5 kB per particle
-// (doc/decisions/0027-memory-estimate-at-load.md).
+// thread, 1.11e5 particle-steps/s, and 1.27x from a second thread (kept: faster since, so the
+// request errs on the generous side); memory 9.5 kB per particle (2026-12-24, with the kernel
+// table of pair_kernel.hpp; doc/decisions/0027-memory-estimate-at-load.md).
 constexpr double sph_particle_steps_per_s = 1.1e5;
 constexpr double sh_cell_steps_per_s = 1.3e7;
 constexpr double base_memory_mb = 16.0;
-constexpr double sph_memory_mb_per_particle = 8.5e-3;
+constexpr double sph_memory_mb_per_particle = 9.5e-3;
 constexpr double sh_memory_mb_per_cell = 1.0e-3;
 
 double thread_speedup(int cpus) { return cpus <= 1 ? 1.0 : (cpus == 2 ? 1.27 : 0.6 * cpus); }

@@ -7,9 +7,9 @@
 //                    1.27x on two threads (benchmarks/README.md, "Issue #14"); 0.6 x cpus beyond
 //                    (a guess). The 3.0e5 of 2026-12-13 predates the deviatoric step.
 //   Savage–Hutter:   1.3e7 cell-steps/s (a = 0.6, 2000 cells: 3535 steps in 0.55 s)
-//   memory (max RSS): ISPH 16 MB + 8.5 kB per particle (2026-12-18, with the coupled viscous
-//                    preconditioner: 32.6 MB at 4150, 463 MB at 66400, 2128 MB at 265600
-//                    particles; doc/decisions/0027-memory-estimate-at-load.md); Savage–Hutter
+//   memory (max RSS): ISPH 16 MB + 9.5 kB per particle (2026-12-24, with the coupled viscous
+//                    preconditioner and the kernel table: 36.6 MB at 4150, 535 MB at 66400,
+//                    2395 MB at 265600 particles; doc/decisions/0027-memory-estimate-at-load.md); Savage–Hutter
 //                    18.4 MB at 2000 cells
 // The request is generous, since a task that overruns is killed: time 3x the estimate plus a
 // minute, memory 2x the estimate and at least 256 MB. CPUs: 1 for the depth-averaged model

@@ -60,7 +60,7 @@ TEST(ResourceEstimate, FromParticlesOrCellsTimesSteps) {
   facts.sph_particles = 1000000;
   EXPECT_EQ(estimate_member_resources(facts, "sph").cpus, 4);
   EXPECT_EQ(estimate_member_resources(facts, "sph").memory_mb,
-            17032);  // 2 x (16 + 8.5e-3 x 1e6) MB
+            19032);  // 2 x (16 + 9.5e-3 x 1e6) MB
   const TaskResources sh = estimate_member_resources(facts, "sh");
   EXPECT_EQ(sh.cpus, 1);
   EXPECT_EQ(sh.time_s, 120);
