@@ -4,9 +4,13 @@
 # particles (dx = 0.0225 m), 1 s of simulated time, on 1 and 2 OpenMP threads. See README.md.
 #
 #   benchmarks/pysph_dam_break.sh [--runout build/runout] [--threads "1 2"] [--tf 1.0]
-#                                 [--work DIR] [--no-warmup] [--skip-pysph]
+#                                 [--work DIR] [--no-warmup] [--skip-pysph] [--spin]
 #
-# Prints `uptime` before and after and one table row per run (stdout); logs go to DIR.
+# Every program runs with OMP_WAIT_POLICY=PASSIVE (doc/decisions/0018), safe on a shared machine;
+# --spin leaves it unset for all of them instead (libgomp's default: a waiting thread spins for a
+# while before it sleeps), what a user running either program directly gets on a quiet machine.
+# Prints `uptime` and the wait policy before, `uptime` after, and one table row per run (stdout);
+# logs go to DIR.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -16,6 +20,7 @@ tf=1.0
 work=$(mktemp -d /tmp/pysph_dam_break.XXXXXX)
 warmup=1
 pysph=1
+spin=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --runout) runout=$2; shift 2 ;;
@@ -24,6 +29,7 @@ while [ $# -gt 0 ]; do
     --work) work=$2; shift 2 ;;
     --no-warmup) warmup=0; shift ;;
     --skip-pysph) pysph=0; shift ;;
+    --spin) spin=1; shift ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -36,7 +42,7 @@ fi
 case_file="$root/cases/tutorials/t06_water_dam_break/t06_water_dam_break.toml"
 dx=0.0225
 py=/usr/bin/python3
-export OMP_WAIT_POLICY=PASSIVE
+if [ $spin = 1 ]; then unset OMP_WAIT_POLICY; else export OMP_WAIT_POLICY=PASSIVE; fi
 export HOME=${HOME:-$work}
 
 now() { date +%s.%N; }
@@ -58,6 +64,7 @@ if [ $pysph = 1 ] && [ $warmup = 1 ]; then
 fi
 
 echo "# load before: $(uptime)"
+echo "# OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset (libgomp default)}"
 for threads in $threads_list; do
   if [ $pysph = 1 ]; then
     for scheme in iisph sisph; do
