@@ -2,6 +2,8 @@
 
 #include "runout/sph/aggregation_cg.hpp"
 
+#include <omp.h>
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
@@ -105,31 +107,44 @@ void list_members(const std::vector<int>& aggregate, int count, std::vector<std:
 // Adds the entries of A_c = P^T A P to `entries`:
 // (A_c)_IJ = sum over i in I, j in J of a_ij, summed row by row of A_c (members of I listed by a
 // counting sort) into a dense accumulator.
+// The rows of A_c in parallel: each thread sums a contiguous range of rows into its own list,
+// and the lists are appended in row order, so `entries` is the serial list, entry for entry.
 void galerkin_entries(const RowMajorSparse& matrix, const std::vector<int>& aggregate, int count,
                       std::vector<Eigen::Triplet<double>>& entries) {
   const std::size_t nc = static_cast<std::size_t>(count);
   std::vector<std::size_t> first, member;
   list_members(aggregate, count, first, member);
-  std::vector<double> accumulator(nc, 0.0);
-  std::vector<int> touched;
-  std::vector<char> seen(nc, 0);
-  for (std::size_t c = 0; c < nc; ++c) {
-    for (std::size_t k = first[c]; k < first[c + 1]; ++k)
-      for (RowMajorSparse::InnerIterator it(matrix, static_cast<long>(member[k])); it; ++it) {
-        const int col = aggregate[static_cast<std::size_t>(it.col())];
-        if (!seen[static_cast<std::size_t>(col)]) {
-          seen[static_cast<std::size_t>(col)] = 1;
-          touched.push_back(col);
+  std::vector<std::vector<Eigen::Triplet<double>>> thread_entries;
+#pragma omp parallel if (matrix.rows() > 2000)
+  {
+#pragma omp single
+    thread_entries.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    std::vector<Eigen::Triplet<double>>& own =
+        thread_entries[static_cast<std::size_t>(omp_get_thread_num())];
+    std::vector<double> accumulator(nc, 0.0);
+    std::vector<int> touched;
+    std::vector<char> seen(nc, 0);
+#pragma omp for schedule(static)
+    for (long row = 0; row < static_cast<long>(nc); ++row) {
+      const std::size_t c = static_cast<std::size_t>(row);
+      for (std::size_t k = first[c]; k < first[c + 1]; ++k)
+        for (RowMajorSparse::InnerIterator it(matrix, static_cast<long>(member[k])); it; ++it) {
+          const int col = aggregate[static_cast<std::size_t>(it.col())];
+          if (!seen[static_cast<std::size_t>(col)]) {
+            seen[static_cast<std::size_t>(col)] = 1;
+            touched.push_back(col);
+          }
+          accumulator[static_cast<std::size_t>(col)] += it.value();
         }
-        accumulator[static_cast<std::size_t>(col)] += it.value();
+      for (int col : touched) {
+        own.emplace_back(static_cast<int>(c), col, accumulator[static_cast<std::size_t>(col)]);
+        accumulator[static_cast<std::size_t>(col)] = 0.0;
+        seen[static_cast<std::size_t>(col)] = 0;
       }
-    for (int col : touched) {
-      entries.emplace_back(static_cast<int>(c), col, accumulator[static_cast<std::size_t>(col)]);
-      accumulator[static_cast<std::size_t>(col)] = 0.0;
-      seen[static_cast<std::size_t>(col)] = 0;
+      touched.clear();
     }
-    touched.clear();
   }
+  for (const auto& own : thread_entries) entries.insert(entries.end(), own.begin(), own.end());
 }
 
 // CoarseFactor: SimplicialLDLT for the SPD systems, SparseLU for the general ones (A_c = P^T A P

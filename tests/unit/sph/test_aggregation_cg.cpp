@@ -93,19 +93,21 @@ TEST(AggregationCg, CoarseSpaceRemovesTheGridDependenceOfJacobi) {
 
 TEST(AggregationCg, ColumnsAreIndependentAndThreadCountFree) {
   // Two right-hand sides in one call give the solutions of two separate calls, and the result
-  // does not depend on the number of OpenMP threads (row sums in a fixed order).
+  // does not depend on the number of OpenMP threads (row sums in a fixed order; the coarse
+  // matrix's rows summed per thread and appended in row order). 2500 rows: the parallel paths.
   const RowMajorSparse a = grid_matrix(50, 50.0, 1.0);
   Eigen::MatrixXd b = random_rhs(a.rows(), 2);
   b.col(1).setZero();  // A x = 0 has the solution 0
   const int saved = omp_get_max_threads();
-  Eigen::MatrixXd together[2];
-  for (int threads = 1; threads <= 2; ++threads) {
+  Eigen::MatrixXd together[3];
+  for (int threads = 1; threads <= 3; ++threads) {
     omp_set_num_threads(threads);
     together[threads - 1] = Eigen::MatrixXd::Ones(a.rows(), 2);
     ASSERT_TRUE(runout::sph::solve_spd(a, b, together[threads - 1], 1e-9, 10000).success);
   }
   omp_set_num_threads(saved);
   EXPECT_EQ(together[0], together[1]);
+  EXPECT_EQ(together[0], together[2]);
   Eigen::MatrixXd single = Eigen::MatrixXd::Ones(a.rows(), 1);
   ASSERT_TRUE(runout::sph::solve_spd(a, b.leftCols(1), single, 1e-9, 10000).success);
   EXPECT_EQ(single.col(0), together[0].col(0));
