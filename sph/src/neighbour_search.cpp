@@ -86,8 +86,7 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
   // The neighbours of `target` in ascending index, in out[0, count); returns count. `out` only
   // grows, to hold every candidate: each is stored and the count advances only for an accepted
   // one, branch-free, for acceptance (about a third of the candidates) follows no pattern a
-  // branch predictor could learn (the dam break spent 28 % of its time here with a branch, 17 %
-  // without; benchmarks/README.md).
+  // branch predictor could learn (doc/decisions/0033-inner-loops-same-values-fewer-cycles.md).
   auto gather = [&](std::size_t target, std::vector<std::uint32_t>& out) {
     const Vec2 p = points[target];
     long cx, cy;
@@ -107,8 +106,8 @@ void NeighbourSearch::find(const std::vector<Vec2>& points, std::size_t first_ta
                  static_cast<std::size_t>(sorted[k] != target);
       }
     }
-    // Ascending index. Insertion sort: the nine runs are each ascending already. (A branch-free
-    // pairwise merge of the nine runs was slower: 11.4 s against 10.5 s for the dam break.)
+    // Ascending index. Insertion sort: the nine runs are each ascending already (record 0033
+    // measured a branch-free merge of the runs: slower).
     for (std::size_t i = 1; i < count; ++i) {
       const std::uint32_t value = out[i];
       std::size_t j = i;

@@ -114,11 +114,13 @@ void TransposeStress::apply(const Eigen::MatrixXd& velocity, Eigen::MatrixXd& ac
   }
   // Ghosts: the parent's S / rho^2, R S R for an axis ghost (R = diag(-1, 1): xy and yx change
   // sign).
+  // By columns: (xx, yx) -> (xx, -yx) and (xy, yy) -> (-xy, yy).
+  const DoublePair column_x_sign = reflected_ ? pair_of(1.0, -1.0) : broadcast(1.0);
+  const DoublePair column_y_sign = reflected_ ? pair_of(-1.0, 1.0) : broadcast(1.0);
   for (std::size_t g = n; g < ghost_end_; ++g) {
     const std::size_t p = (*ghost_parent_)[g - n];
-    const DoublePair sign = reflected_ ? pair_of(1.0, -1.0) : broadcast(1.0);
-    stress[2 * g] = stress[2 * p] * sign;
-    stress[2 * g + 1] = stress[2 * p + 1] * DoublePair{sign[1], sign[0]};
+    stress[2 * g] = stress[2 * p] * column_x_sign;
+    stress[2 * g + 1] = stress[2 * p + 1] * column_y_sign;
   }
   double* ax = acceleration.data();
   double* ay = ax + acceleration.rows();

@@ -7,15 +7,12 @@
 
 #include <cstring>
 
-#include "runout/sph/vec2.hpp"
-
 namespace runout::sph {
 
 using DoublePair = double __attribute__((vector_size(16)));
 
 inline DoublePair pair_of(double x, double y) { return DoublePair{x, y}; }
 inline DoublePair broadcast(double s) { return DoublePair{s, s}; }
-inline DoublePair pair_of(Vec2 v) { return DoublePair{v.x, v.y}; }
 // The two doubles at p (no alignment needed).
 inline DoublePair load_pair(const double* p) {
   DoublePair v;
