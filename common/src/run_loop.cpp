@@ -196,10 +196,12 @@ void Loop::close() {
 }
 
 // Between two steps: a checkpoint when the stop is requested (then RunInterrupted) or when the
-// interval has passed.
+// interval has passed, at the first step where the model is ready for one
+// (SteppedModel::checkpoint_ready).
 void Loop::after_step(const CheckpointControl& checkpoint) {
   if (checkpoint.step_delay_s > 0.0)
     std::this_thread::sleep_for(std::chrono::duration<double>(checkpoint.step_delay_s));
+  if (!model_.checkpoint_ready()) return;
   if (checkpoint.stop_requested != nullptr && *checkpoint.stop_requested != 0) {
     save(checkpoint.path);
     std::ostringstream message;

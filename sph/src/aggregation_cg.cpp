@@ -506,13 +506,15 @@ CoarseBlocks diagonal_galerkin(const RowMajorSparse& matrix_x, const RowMajorSpa
   return blocks;
 }
 
+}  // namespace
+
 // The coarse level of the coupled preconditioner: A2_c = P2^T (blockdiag(A_x, A_z) + C) P2, the
 // aggregates those of A_z (A_x has the same graph), factorised by LDL^T when the system is
 // symmetric (usable only if the factor's D is positive: A2_c SPD) and by LU otherwise.
-class CoupledCoarse {
+class CoupledCoarseLevel {
  public:
-  CoupledCoarse(const RowMajorSparse& matrix_x, const RowMajorSparse& matrix_z,
-                const CoupledCoarseSpace& space, bool symmetric)
+  CoupledCoarseLevel(const RowMajorSparse& matrix_x, const RowMajorSparse& matrix_z,
+                     const CoupledCoarseSpace& space, bool symmetric)
       : symmetric_(symmetric) {
     basis_ = coupled_coarse_basis(matrix_z, space.positions);
     CoarseBlocks blocks = diagonal_galerkin(matrix_x, matrix_z, basis_);
@@ -528,6 +530,8 @@ class CoupledCoarse {
   }
 
   bool usable() const { return usable_; }
+  long rows() const { return static_cast<long>(basis_.aggregate.size()); }
+  bool symmetric() const { return symmetric_; }
 
   // z += P2 A2_c^-1 P2^T r. The restriction gathers per aggregate over its members in ascending
   // order, as a serial loop over the nodes would sum, so the result does not depend on the
@@ -574,6 +578,8 @@ class CoupledCoarse {
   bool usable_ = false;
 };
 
+namespace {
+
 // The block-diagonal part and the preconditioner of solve_block.
 class BlockSystem {
  public:
@@ -584,7 +590,16 @@ class BlockSystem {
         coupling_(coupling),
         shared_(matrix_x == nullptr) {
     if (coarse_space) {
-      coupled_ = std::make_unique<CoupledCoarse>(matrix_x_, matrix_z_, *coarse_space, symmetric);
+      std::shared_ptr<const CoupledCoarseLevel>* kept = coarse_space->kept;
+      if (kept && *kept && (*kept)->rows() == matrix_z.rows() &&
+          (*kept)->symmetric() == symmetric) {
+        coupled_ = *kept;
+      } else {
+        coupled_ =
+            std::make_shared<CoupledCoarseLevel>(matrix_x_, matrix_z_, *coarse_space, symmetric);
+        coarse_built_ = true;
+        if (kept) *kept = coupled_->usable() ? coupled_ : nullptr;
+      }
       if (coupled_->usable()) {
         inverse_diagonal_.resize(matrix_z.rows(), 2);
         inverse_diagonal_.col(0) = matrix_x_.diagonal().cwiseInverse();
@@ -601,6 +616,8 @@ class BlockSystem {
       if (!shared_) general_x_ = std::make_unique<GeneralTwoLevel>(matrix_x_, true);
     }
   }
+
+  bool coarse_built() const { return coarse_built_; }
 
   void multiply_block(const Eigen::MatrixXd& x, Eigen::MatrixXd& product) const {
     if (shared_) {
@@ -649,7 +666,8 @@ class BlockSystem {
   bool shared_;
   std::unique_ptr<SymmetricTwoLevel> symmetric_x_, symmetric_z_;
   std::unique_ptr<GeneralTwoLevel> general_x_, general_z_;
-  std::unique_ptr<CoupledCoarse> coupled_;
+  std::shared_ptr<const CoupledCoarseLevel> coupled_;
+  bool coarse_built_ = false;
   Eigen::MatrixXd inverse_diagonal_;  // n x 2, with coupled_
 };
 
@@ -712,6 +730,7 @@ CgReport solve_block(const RowMajorSparse* matrix_x, const RowMajorSparse& matri
                      const CoupledCoarseSpace* coarse_space) {
   CgReport report;
   const BlockSystem system(matrix_x, matrix_z, coupling, symmetric, coarse_space);
+  report.coarse_built = system.coarse_built();
   const double rhs_norm2 = rhs.squaredNorm();
   if (rhs_norm2 == 0.0) {
     solution.setZero();

@@ -275,11 +275,18 @@ LinearSolveReport ViscousPhase::run(const StepContext& context, const PointCloud
   }
   const SphOptions& options = context.options;
   const double h = context.kernel.smoothing_length();
-  return ghosted_viscous_step(
+  if (builds_next(options)) forget();
+  const LinearSolveReport report = ghosted_viscous_step(
       cloud.position, cloud.neighbours, cloud.ghost_layout(context.metric.axisymmetric),
       cloud.summed_count(), cloud.planar_mass, rheology.density_all, state.viscosity,
       context.kernel, options.ppe.epsilon2_over_h2 * h * h, dt, options.viscous.rtol,
-      options.ppe.max_iterations, velocity, &guess_, options.viscous.stress);
+      options.ppe.max_iterations, velocity, &guess_, options.viscous.stress, &kept_coarse_);
+  if (report.coarse_built) {
+    ++coarse_builds_;
+    kept_for_ = 0;
+  }
+  if (kept_coarse_) ++kept_for_;
+  return report;
 }
 
 double PositionPhase::run(const StepContext& context, const PointCloud& cloud_star,

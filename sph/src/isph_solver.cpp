@@ -230,6 +230,8 @@ StepStatistics IsphSolver::step(double dt) {
     check_viscous(viscous);
     stats.viscous_iterations = viscous.iterations;
     viscous_iterations_total_ += viscous.iterations;
+  } else {
+    viscous_.forget();  // a coarse level is kept only over consecutive viscous steps
   }
 
   // 6. Positions, eq. (20), shifting, the wall-clearance safeguard.

@@ -32,6 +32,7 @@ IsphState IsphSolver::state() const {
 }
 
 void IsphSolver::restore(const IsphState& s) {
+  viscous_.forget();
   const std::size_t n = position_.size();
   const auto check = [&](std::size_t size, const char* field) {
     if (size != n)

@@ -158,7 +158,8 @@ LinearSolveReport ghosted_viscous_step(
     std::size_t real_count, const std::vector<double>& planar_mass,
     const std::vector<double>& density, const std::vector<double>& viscosity,
     const CubicSplineKernel& kernel, double epsilon2, double dt, double rtol, long max_iterations,
-    std::vector<Vec2>& velocity, const std::vector<Vec2>* initial_guess, ViscousStressForm form) {
+    std::vector<Vec2>& velocity, const std::vector<Vec2>* initial_guess, ViscousStressForm form,
+    std::shared_ptr<const CoupledCoarseLevel>* kept_coarse) {
   const std::size_t n = layout.fluid_count;
   if (n == 0) return LinearSolveReport{};
   std::vector<std::size_t> capacity(n);
@@ -192,9 +193,12 @@ LinearSolveReport ghosted_viscous_step(
     space.coupling = [&](const CoarseBasis& basis, CoarseBlocks& blocks) {
       transpose.coarse_image(basis, -dt, blocks);
     };
+    space.kept = kept_coarse;
     const CgReport solve = solve_block(separate_r ? &matrix_r : nullptr, matrix_z, coupling,
                                        !separate_r, rhs, solution, rtol, max_iterations, &space);
-    return unpack(solve, solution, n, velocity);
+    LinearSolveReport report = unpack(solve, solution, n, velocity);
+    report.coarse_built = solve.coarse_built;
+    return report;
   }
   if (!separate_r) {
     // One SPD matrix for both components: one two-level CG with two right-hand sides sharing

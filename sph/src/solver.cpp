@@ -149,6 +149,7 @@ class IsphModel final : public common::SteppedModel {
     out.number("sph.max_projected_density_error", max_projected_density_error_);
     save_profile_history(out, profiles_);
   }
+  bool checkpoint_ready() const override { return solver_.checkpoint_ready(); }
   void restore(common::CheckpointReader& in) override {
     solver_.restore(restore_isph_state(in));
     initial_mechanical_ = in.number("sph.initial_mechanical");
@@ -268,7 +269,14 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
       << "sph: cubic spline kernel, h/dx = " << options.h_over_dx << ", dx = " << options.spacing
       << " m\n"
       << "sph: predictor " << to_string(options.predictor.scheme) << ", stress gradient "
-      << to_string(options.predictor.stress_gradient) << "\n"
+      << to_string(options.predictor.stress_gradient);
+  if (options.predictor.scheme == PredictorKind::semi_implicit)
+    out << "; implicit viscous step, rtol " << options.viscous.rtol
+        << (options.viscous.stress == ViscousStressForm::deviatoric
+                ? ", coupled coarse level rebuilt every " +
+                      std::to_string(options.viscous.coarse_reuse_steps) + " step(s)"
+                : std::string());
+  out << "\n"
       << "sph: PPE eq. (18), source " << to_string(resolved_source(options.ppe.source, rheology))
       << (axisymmetric ? ", BiCGSTAB + two-level aggregation" : ", CG + two-level aggregation")
       << ", rtol " << options.ppe.rtol << ", mirrored walls (Neumann "

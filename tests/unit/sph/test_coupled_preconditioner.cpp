@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -197,4 +198,95 @@ TEST(CoupledPreconditioner, StiffDeviatoricSystemNeedsFewerIterations) {
       << "coupled " << new_report.iterations << ", per component " << old_report.iterations;
   std::printf("block-CG iterations: per-component coarse space %ld, coupled %ld\n",
               old_report.iterations, new_report.iterations);
+}
+
+TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
+  // The viscous step keeps the coarse level over a few steps (CoupledCoarseSpace::kept,
+  // doc/decisions/0036): M^-1 = D2^-1 + P2 A2_c^-1 P2^T with D2 of the current system and P2, A2_c
+  // of an earlier one is still SPD, so CG reaches the tolerance on the current system. Here the
+  // earlier system's eta differs from the current one by a random factor in [1/2, 2] at every
+  // particle, more than one step changes it; the kept level may cost more iterations than a fresh
+  // one, not more than twice as many (measured on Group A at 1 mm, kept for 4 steps: +1.7 %).
+  const CubicSplineKernel kernel(1.3 * kDx);
+  const double dt = 1.0;
+  const double eta_soft = kDensity * kDx * kDx / dt, eta_stiff = 1e3 * eta_soft;
+  const Block now = make_block(kernel, 40, 24, false, eta_soft, eta_stiff);
+  Block before = now;
+  std::mt19937_64 generator(9);
+  std::uniform_real_distribution<double> exponent(-1.0, 1.0);
+  for (double& eta : before.viscosity) eta *= std::pow(2.0, exponent(generator));
+  const Eigen::MatrixXd x = positions_of(now);
+  struct System {
+    TransposeStress t;
+    RowMajorSparse a;
+    BlockOperator coupling;
+    CoupledCoarseSpace space;
+  };
+  auto system_of = [&](const Block& b) {
+    auto s = std::make_unique<System>(
+        System{TransposeStress(b.points, b.neighbours, b.layout, b.points.size(), b.mass, b.density,
+                               b.viscosity, kernel),
+               morris_matrix(b, kernel, dt),
+               {},
+               {}});
+    System* p = s.get();
+    p->coupling = [p, dt](const Eigen::MatrixXd& v, Eigen::MatrixXd& product) {
+      Eigen::MatrixXd tv(v.rows(), 2);
+      p->t.apply(v, tv);
+      product -= dt * tv;
+    };
+    p->space.positions = &x;
+    p->space.coupling = [p, dt](const CoarseBasis& basis, CoarseBlocks& blocks) {
+      p->t.coarse_image(basis, -dt, blocks);
+    };
+    return s;
+  };
+  const auto old_system = system_of(before), new_system = system_of(now);
+  const long n = new_system->a.rows();
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd rhs(n, 2);
+  for (long i = 0; i < rhs.size(); ++i) rhs.data()[i] = normal(generator);
+  const double rtol = 1e-8;
+
+  std::shared_ptr<const CoupledCoarseLevel> kept;
+  old_system->space.kept = &kept;
+  Eigen::MatrixXd old_solution = Eigen::MatrixXd::Zero(n, 2);
+  const CgReport first = solve_block(nullptr, old_system->a, old_system->coupling, true, rhs,
+                                     old_solution, rtol, 5000, &old_system->space);
+  ASSERT_TRUE(first.success);
+  EXPECT_TRUE(first.coarse_built);
+  ASSERT_TRUE(kept);
+  const CoupledCoarseLevel* built = kept.get();
+
+  Eigen::MatrixXd fresh = Eigen::MatrixXd::Zero(n, 2), reused = fresh;
+  const CgReport fresh_report = solve_block(nullptr, new_system->a, new_system->coupling, true, rhs,
+                                            fresh, rtol, 5000, &new_system->space);
+  new_system->space.kept = &kept;
+  const CgReport reused_report = solve_block(nullptr, new_system->a, new_system->coupling, true,
+                                             rhs, reused, rtol, 5000, &new_system->space);
+  ASSERT_TRUE(reused_report.success);
+  EXPECT_FALSE(reused_report.coarse_built);
+  EXPECT_EQ(kept.get(), built);  // kept, not replaced
+  Eigen::MatrixXd residual = new_system->a * reused;
+  new_system->coupling(reused, residual);
+  EXPECT_LE((rhs - residual).norm(), rtol * rhs.norm() * (1.0 + 1e-6));
+  EXPECT_LE(reused_report.iterations, 2 * fresh_report.iterations)
+      << "kept " << reused_report.iterations << ", fresh " << fresh_report.iterations;
+  std::printf("block-CG iterations: fresh coarse level %ld, kept from the other eta %ld\n",
+              fresh_report.iterations, reused_report.iterations);
+
+  // A system of another size builds its own level and keeps that.
+  const Block smaller = make_block(kernel, 20, 12, false, eta_soft, eta_stiff);
+  const auto small_system = system_of(smaller);
+  const Eigen::MatrixXd small_x = positions_of(smaller);
+  small_system->space.positions = &small_x;
+  small_system->space.kept = &kept;
+  Eigen::MatrixXd small_rhs = Eigen::MatrixXd::Ones(small_system->a.rows(), 2);
+  Eigen::MatrixXd small_solution = Eigen::MatrixXd::Zero(small_system->a.rows(), 2);
+  const CgReport small_report =
+      solve_block(nullptr, small_system->a, small_system->coupling, true, small_rhs, small_solution,
+                  rtol, 5000, &small_system->space);
+  EXPECT_TRUE(small_report.success);
+  EXPECT_TRUE(small_report.coarse_built);
+  EXPECT_NE(kept.get(), built);
 }

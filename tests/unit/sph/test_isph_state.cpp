@@ -1,7 +1,8 @@
 // Unit tests of IsphSolver::state() and restore() (isph_solver.hpp) and their checkpoint fields
-// (isph_checkpoint.hpp): a solver restored from the state after step 15 takes steps 16-40 bit
-// for bit as the solver that never stopped, on one thread, for the default options and for the
-// explicit predictor (whose step size reads max_viscosity).
+// (isph_checkpoint.hpp): a solver restored from the state after step 15 (or the first step after
+// it that is checkpoint_ready) takes the next 25 steps bit for bit as the solver that never
+// stopped, on one thread, for the default options and for the explicit predictor (whose step
+// size reads max_viscosity); the viscous coarse level is kept over coarse_reuse_steps steps.
 
 #include <gtest/gtest.h>
 
@@ -48,6 +49,14 @@ void expect_bitwise_continuation(const SphOptions& options, rh::RheologyKind kin
   IsphSolver whole(column(), material(), kind, options);
   whole.set_hydrostatic_pressure();
   run_steps(whole, 15);
+  // A checkpoint waits for a step after which nothing is kept beyond the state (the viscous
+  // step's coarse level, rebuilt every coarse_reuse_steps steps): at most that many steps.
+  int waited = 0;
+  while (!whole.checkpoint_ready()) {
+    run_steps(whole, 1);
+    ++waited;
+  }
+  EXPECT_LT(waited, options.viscous.coarse_reuse_steps);
   IsphState saved = whole.state();
   run_steps(whole, 25);
 
@@ -89,6 +98,25 @@ TEST(IsphState, ARestoredExplicitPredictorContinuesBitForBit) {
   options.predictor.scheme = PredictorKind::explicit_stress;
   options.shifting.enabled = false;
   expect_bitwise_continuation(options, rh::RheologyKind::mu_i, true);
+}
+
+TEST(IsphState, TheViscousCoarseLevelIsBuiltOnceEveryReuseSteps) {
+  SphOptions options;
+  options.spacing = 4e-3;
+  for (const long reuse : {1L, 4L}) {
+    options.viscous.coarse_reuse_steps = reuse;
+    IsphSolver solver(column(), material(), rh::RheologyKind::coulomb, options);
+    solver.set_hydrostatic_pressure();
+    EXPECT_TRUE(solver.checkpoint_ready());
+    int ready = 0;
+    for (int step = 1; step <= 16; ++step) {
+      run_steps(solver, 1);
+      if (solver.checkpoint_ready()) ++ready;
+    }
+    // Built at steps 1, 1 + reuse, 1 + 2 reuse, ...; ready after the last step of each cycle.
+    EXPECT_EQ(solver.viscous_coarse_builds(), 16 / reuse) << reuse;
+    EXPECT_EQ(ready, 16 / reuse) << reuse;
+  }
 }
 
 TEST(IsphState, AStateOfAnotherLatticeIsRefused) {

@@ -117,6 +117,10 @@ class SteppedModel {
   // which throw CheckpointError.
   virtual void save(CheckpointWriter& /*out*/) const;
   virtual void restore(CheckpointReader& /*in*/);
+  // False while the model holds state between steps that save() does not write (a reused
+  // preconditioner): the loop then defers a due or requested checkpoint to the next step where
+  // this is true, so that a resumed run continues bit for bit.
+  virtual bool checkpoint_ready() const { return true; }
 };
 
 RunRecord run_loop(SteppedModel& model, const CaseSpec& spec, const RunControl& control);

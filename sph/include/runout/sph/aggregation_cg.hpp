@@ -23,6 +23,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace runout::sph {
@@ -35,8 +36,9 @@ struct CgReport {
   long iterations = 0;  // summed over the right-hand sides
   double error = 0.0;   // largest relative residual reached
   bool success = true;
-  long coarse_size = 0;   // aggregates (0 for Jacobi)
-  bool fallback = false;  // solve_block: CG met non-positive curvature and BiCGSTAB finished
+  long coarse_size = 0;       // aggregates (0 for Jacobi)
+  bool fallback = false;      // solve_block: CG met non-positive curvature and BiCGSTAB finished
+  bool coarse_built = false;  // solve_block: the coupled coarse level was built for this system
 };
 
 // Solves A X = B for the columns of B; X holds the initial guess on entry. A must be symmetric
@@ -111,9 +113,19 @@ std::array<double, 16>& coarse_block(CoarseBlocks& blocks, int i, int j);
 Eigen::SparseMatrix<double> coarse_matrix(const CoarseBasis& basis, const CoarseBlocks& blocks);
 // Adds the coarse image P2^T C P2 of the coupling C to the blocks.
 using CoarseCoupling = std::function<void(const CoarseBasis&, CoarseBlocks&)>;
+// A coarse level of the coupled preconditioner (P2 and the factorised P2^T K P2), built by
+// solve_block for one system and usable for the next ones of the same size: a preconditioner
+// need not be built from the matrix it preconditions, only be SPD (or, for BiCGSTAB, invertible),
+// and the rows of D2^-1 are always the current matrix's. The viscous step keeps one over a few
+// steps (doc/decisions/0036-viscous-coarse-level-kept-over-steps.md).
+class CoupledCoarseLevel;
 struct CoupledCoarseSpace {
   const Eigen::MatrixXd* positions = nullptr;  // n x 2
   CoarseCoupling coupling;
+  // With `kept`: solve_block uses *kept when it holds a level for this number of rows and this
+  // symmetry, and otherwise builds one from the current system and stores it there (or nullptr,
+  // if it is not usable: the per-component preconditioner is then built every time).
+  std::shared_ptr<const CoupledCoarseLevel>* kept = nullptr;
 };
 CgReport solve_block(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
                      const BlockOperator& coupling, bool symmetric, const Eigen::MatrixXd& rhs,

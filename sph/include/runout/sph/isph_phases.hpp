@@ -14,6 +14,7 @@
 //   density_diagnostics  the interior density error of the projection
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "runout/sph/kernel.hpp"
@@ -127,15 +128,31 @@ class CorrectorPhase {
 
 // Step 5 (predictor "semi_implicit"): v^{n+1} = (I - dt L_eta^n)^-1 v^dagger on the cloud at x^n
 // (frozen eta^n), started from v^n + (dt / dt_prev)(v^n - v^{n-1}) (predictor.hpp).
+// The coupled preconditioner's coarse level is built on the first of every
+// `sph.viscous.coarse_reuse_steps` consecutive viscous steps and kept for the others
+// (doc/decisions/0036-viscous-coarse-level-kept-over-steps.md).
 class ViscousPhase {
  public:
   LinearSolveReport run(const StepContext& context, const PointCloud& cloud,
                         const RheologyPhase& rheology, const ParticleState& state,
                         const std::vector<Vec2>& previous_velocity, double previous_dt,
                         std::vector<Vec2>& velocity);
+  // The next run() builds its coarse level: nothing is kept that a restored run would lack.
+  bool builds_next(const SphOptions& options) const {
+    return !kept_coarse_ || kept_for_ >= options.viscous.coarse_reuse_steps;
+  }
+  // Drops the kept coarse level (a step without a viscous solve, a restored state).
+  void forget() {
+    kept_coarse_.reset();
+    kept_for_ = 0;
+  }
+  long coarse_builds() const { return coarse_builds_; }
 
  private:
   std::vector<Vec2> guess_;
+  std::shared_ptr<const CoupledCoarseLevel> kept_coarse_;
+  long kept_for_ = 0;       // viscous steps that have used kept_coarse_
+  long coarse_builds_ = 0;  // coarse levels built
 };
 
 // Step 6, eq. (20): x^{n+1} = x^n + (v^n + v^{n+1}) dt/2, v <- v^{n+1}; particle shifting

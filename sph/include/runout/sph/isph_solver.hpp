@@ -148,6 +148,10 @@ class IsphSolver {
   // count is not this solver's.
   IsphState state() const;
   void restore(const IsphState& state);
+  // A checkpoint taken now continues bit for bit: the next step keeps nothing that state() lacks
+  // (the viscous step's kept coarse level, isph_phases.hpp, is rebuilt by the next step).
+  bool checkpoint_ready() const { return viscous_.builds_next(options_); }
+  long viscous_coarse_builds() const { return viscous_.coarse_builds(); }
 
  private:
   [[noreturn]] void fail(std::size_t particle, const std::string& quantity, double value) const;

@@ -109,6 +109,10 @@ struct SphOptions {
     // div(2 eta D); laplacian, div(eta grad v) alone (stress).
     ViscousStressForm stress = ViscousStressForm::deviatoric;
     double rtol = 1e-8;  // relative residual of the viscous solve (rtol)
+    // The coupled preconditioner's coarse level (aggregation_cg.hpp) is built every this many
+    // steps and kept in between; 1 builds it every step (coarse_reuse_steps,
+    // doc/decisions/0036-viscous-coarse-level-kept-over-steps.md).
+    long coarse_reuse_steps = 4;
     // eta_eff is capped at this ratio times the grid viscosity rho_0 h sqrt(g h), so that the
     // conditioning of the implicit viscous solve stays bounded (viscosity_ratio_cap).
     double viscosity_ratio_cap = 1e6;

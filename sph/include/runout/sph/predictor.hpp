@@ -22,8 +22,10 @@
 // The Morris form drops div(eta grad v^T), non-zero where eta varies (documented limitation).
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
+#include "runout/sph/aggregation_cg.hpp"
 #include "runout/sph/kernel.hpp"
 #include "runout/sph/neighbour_search.hpp"
 
@@ -48,6 +50,7 @@ struct LinearSolveReport {
   long iterations = 0;
   double error = 0.0;  // relative residual reached
   bool success = true;
+  bool coarse_built = false;  // the deviatoric form built its coupled coarse level (not kept)
 };
 
 // The points of a step: [fluid | ghosts | wall dummies], as the operators index them.
@@ -72,13 +75,15 @@ struct GhostLayout {
 // (one two-level CG with two right-hand sides) unless axis ghosts or the hoop term make the r
 // component's own, non-symmetric one (two-level BiCGSTAB per component, aggregation_cg.hpp;
 // the iterations of both are summed). The ISPH step calls it for every cloud, with or without
-// ghosts (point_cloud.hpp).
+// ghosts (point_cloud.hpp). `kept_coarse` (deviatoric form): the coupled preconditioner's coarse
+// level to use, or to build and store (CoupledCoarseSpace::kept, aggregation_cg.hpp).
 LinearSolveReport ghosted_viscous_step(
     const std::vector<Vec2>& points, const NeighbourList& neighbours, const GhostLayout& layout,
     std::size_t real_count, const std::vector<double>& planar_mass,
     const std::vector<double>& density, const std::vector<double>& viscosity,
     const CubicSplineKernel& kernel, double epsilon2, double dt, double rtol, long max_iterations,
     std::vector<Vec2>& velocity, const std::vector<Vec2>* initial_guess = nullptr,
-    ViscousStressForm form = ViscousStressForm::laplacian);
+    ViscousStressForm form = ViscousStressForm::laplacian,
+    std::shared_ptr<const CoupledCoarseLevel>* kept_coarse = nullptr);
 
 }  // namespace runout::sph
