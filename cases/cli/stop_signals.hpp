@@ -1,6 +1,7 @@
 #pragma once
 // SIGINT and SIGTERM during `runout run`: the first one raises the flag that the run loop reads
-// between two steps (it then writes a checkpoint, and the command exits with status 5, printing
+// between two steps (it then writes a checkpoint, at the first step at which the model is ready
+// for one, and the command exits with status 5, printing
 // how to resume); a second one ends the process at once, as the signal's default action does,
 // leaving the last periodic checkpoint. The previous handlers come back with the destructor.
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "runout/common/run_loop.hpp"
 #include "runout/common/runout_metrics.hpp"
@@ -143,6 +145,10 @@ class IsphModel final : public common::SteppedModel {
   // Checkpoints: the solver's state (IsphState), the guard's reference, the counters of the
   // model, the station samples (isph_checkpoint.hpp).
   void save(common::CheckpointWriter& out) const override {
+    // The run loop calls save() only when checkpoint_ready(); elsewhere the resumed run would
+    // differ (a kept coarse level is not in the state, isph_solver.hpp).
+    if (!solver_.checkpoint_ready())
+      throw std::logic_error("sph: checkpoint requested while a viscous coarse level is kept");
     save_isph_state(out, solver_.state());
     out.number("sph.initial_mechanical", initial_mechanical_);
     out.number("sph.max_ppe_error", max_ppe_error_);
@@ -272,10 +278,11 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
       << to_string(options.predictor.stress_gradient);
   if (options.predictor.scheme == PredictorKind::semi_implicit)
     out << "; implicit viscous step, rtol " << options.viscous.rtol
-        << (options.viscous.stress == ViscousStressForm::deviatoric
-                ? ", coupled coarse level rebuilt every " +
-                      std::to_string(options.viscous.coarse_reuse_steps) + " step(s)"
-                : std::string());
+        << (options.viscous.stress != ViscousStressForm::deviatoric ? std::string()
+            : options.viscous.coarse_reuse_steps == 1
+                ? ", coupled coarse level rebuilt every step"
+                : ", coupled coarse level rebuilt every " +
+                      std::to_string(options.viscous.coarse_reuse_steps) + " steps");
   out << "\n"
       << "sph: PPE eq. (18), source " << to_string(resolved_source(options.ppe.source, rheology))
       << (axisymmetric ? ", BiCGSTAB + two-level aggregation" : ", CG + two-level aggregation")

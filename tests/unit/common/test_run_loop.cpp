@@ -66,8 +66,12 @@ class SlidingBlockModel final : public SteppedModel {
     record.summary.counters["ended_at_rest"] = state.end == RunEnd::at_rest ? 1.0 : 0.0;
   }
 
-  // Checkpoints: the whole state of the block.
+  // Checkpoints: the whole state of the block. With ready_every_ > 0 the block pretends to keep
+  // state between steps that it does not save (as the ISPH model's kept preconditioner) and is
+  // ready for a checkpoint only after every ready_every_-th step.
+  bool checkpoint_ready() const override { return ready_every_ <= 0 || steps_ % ready_every_ == 0; }
   void save(CheckpointWriter& out) const override {
+    if (!checkpoint_ready()) ADD_FAILURE() << "checkpoint written at step " << steps_;
     out.numbers("block", {time_, position_});
     out.integers("block.counts", {steps_, checks_, at_rest_ ? 1 : 0});
   }
@@ -85,6 +89,7 @@ class SlidingBlockModel final : public SteppedModel {
   // Raised after this many steps (a SIGINT in the middle of the run); 0: never.
   long raise_after_ = 0;
   volatile std::sig_atomic_t* flag_ = nullptr;
+  long ready_every_ = 0;
 
  private:
   double speed() const {
@@ -276,6 +281,31 @@ TEST(RunLoop, AStopRequestWritesACheckpointFromWhichTheRunContinuesExactly) {
     fs::remove_all(whole);
     fs::remove_all(parts);
   }
+}
+
+TEST(RunLoop, CheckpointsWaitForAStepAfterWhichTheModelIsReady) {
+  // A stop requested during step 61 of a model ready after every 4th step: the checkpoint is
+  // written after step 64 and the run stops there; periodic checkpoints after every step are
+  // written only at ready steps (the model's save() fails the test otherwise).
+  const fs::path directory = scratch("ready");
+  fs::create_directories(directory);
+  volatile std::sig_atomic_t flag = 0;
+  CheckpointControl checkpoint;
+  checkpoint.path = (directory / "run.checkpoint").string();
+  checkpoint.interval_s = 1e-9;  // due after every step
+  checkpoint.stop_requested = &flag;
+  SlidingBlockModel model(false, Landing::isph);
+  model.ready_every_ = 4;
+  model.flag_ = &flag;
+  model.raise_after_ = 61;
+  try {
+    run_loop(model, block_case(0.0, {}), RunControl{nullptr, true, &checkpoint});
+    ADD_FAILURE() << "the stop request did not stop the run";
+  } catch (const RunInterrupted& stop) {
+    EXPECT_NE(std::string(stop.what()).find("(step 64)"), std::string::npos) << stop.what();
+  }
+  EXPECT_EQ(model.steps(), 64);
+  fs::remove_all(directory);
 }
 
 TEST(RunLoop, PeriodicCheckpointsAreWrittenAndAResumeChecksTheModel) {

@@ -202,11 +202,13 @@ TEST(CoupledPreconditioner, StiffDeviatoricSystemNeedsFewerIterations) {
 
 TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
   // The viscous step keeps the coarse level over a few steps (CoupledCoarseSpace::kept,
-  // doc/decisions/0036): M^-1 = D2^-1 + P2 A2_c^-1 P2^T with D2 of the current system and P2, A2_c
-  // of an earlier one is still SPD, so CG reaches the tolerance on the current system. Here the
-  // earlier system's eta differs from the current one by a random factor in [1/2, 2] at every
-  // particle, more than one step changes it; the kept level may cost more iterations than a fresh
-  // one, not more than twice as many (measured on Group A at 1 mm, kept for 4 steps: +1.7 %).
+  // doc/decisions/0036-viscous-coarse-level-kept-over-steps.md): M^-1 = D2^-1 + P2 A2_c^-1 P2^T
+  // with D2 of the current system and P2, A2_c of an earlier one is still SPD, so CG reaches the
+  // tolerance on the current system. Here the earlier system's eta differs from the current one
+  // by a random factor in [1/2, 2] at every particle (more than a step changes it; positions and
+  // neighbours stay). The viscous part of K then lies within a factor 2 of the current one either
+  // way, so the kept coarse operator is spectrally within a factor 2 of the fresh one, the
+  // condition number of M K grows by at most 4 and the CG iterations by at most about 2.
   const CubicSplineKernel kernel(1.3 * kDx);
   const double dt = 1.0;
   const double eta_soft = kDensity * kDx * kDx / dt, eta_stiff = 1e3 * eta_soft;
@@ -264,6 +266,8 @@ TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
   new_system->space.kept = &kept;
   const CgReport reused_report = solve_block(nullptr, new_system->a, new_system->coupling, true,
                                              rhs, reused, rtol, 5000, &new_system->space);
+  ASSERT_TRUE(fresh_report.success);
+  EXPECT_TRUE(fresh_report.coarse_built);
   ASSERT_TRUE(reused_report.success);
   EXPECT_FALSE(reused_report.coarse_built);
   EXPECT_EQ(kept.get(), built);  // kept, not replaced
@@ -289,4 +293,14 @@ TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
   EXPECT_TRUE(small_report.success);
   EXPECT_TRUE(small_report.coarse_built);
   EXPECT_NE(kept.get(), built);
+
+  // A non-symmetric solve (BiCGSTAB, LU coarse factor) does not take a symmetric kept level.
+  const CoupledCoarseLevel* symmetric_level = kept.get();
+  small_solution.setZero();
+  const CgReport general_report =
+      solve_block(nullptr, small_system->a, small_system->coupling, false, small_rhs,
+                  small_solution, rtol, 5000, &small_system->space);
+  EXPECT_TRUE(general_report.success);
+  EXPECT_TRUE(general_report.coarse_built);
+  EXPECT_NE(kept.get(), symmetric_level);
 }

@@ -50,7 +50,7 @@ void expect_bitwise_continuation(const SphOptions& options, rh::RheologyKind kin
   whole.set_hydrostatic_pressure();
   run_steps(whole, 15);
   // A checkpoint waits for a step after which nothing is kept beyond the state (the viscous
-  // step's coarse level, rebuilt every coarse_reuse_steps steps): at most that many steps.
+  // step's coarse level, rebuilt every coarse_reuse_steps steps): fewer than that many steps.
   int waited = 0;
   while (!whole.checkpoint_ready()) {
     run_steps(whole, 1);
@@ -67,7 +67,11 @@ void expect_bitwise_continuation(const SphOptions& options, rh::RheologyKind kin
     saved = restore_isph_state(in);
     EXPECT_TRUE(in.at_end());
   }
+  // The solver restored into has stepped on its own and keeps a coarse level of its own state,
+  // which restore() must drop.
   IsphSolver resumed(column(), material(), kind, options);
+  resumed.set_hydrostatic_pressure();
+  run_steps(resumed, 2);
   resumed.restore(saved);
   run_steps(resumed, 25);
   EXPECT_EQ(resumed.time(), whole.time());

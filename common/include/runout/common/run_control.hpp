@@ -16,7 +16,8 @@ class ThreadBudget;
 struct CheckpointControl {
   std::string path;          // the checkpoint file, rewritten atomically each time
   double interval_s = 60.0;  // [s] of wall time between periodic checkpoints; <= 0: none
-  // Nonzero: the loop writes a checkpoint after the current step and throws RunInterrupted.
+  // Nonzero: the loop writes a checkpoint after the current step (or the first later one at which
+  // the model is checkpoint_ready) and throws RunInterrupted.
   const volatile std::sig_atomic_t* stop_requested = nullptr;
   bool resume = false;        // start from the checkpoint at `path` instead of t = 0
   double step_delay_s = 0.0;  // [s] of sleep after every step: tests only (slow runs to kill)

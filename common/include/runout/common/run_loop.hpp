@@ -29,7 +29,8 @@
 //
 //  * Checkpoints (control.checkpoint set; checkpoint.hpp, doc/tooling.md §12): between two steps
 //    the loop's whole state is one LoopState and the model's is its own. Every interval_s of wall
-//    time, and when stop_requested is raised (SIGINT/SIGTERM), the loop writes both, with the
+//    time, and when stop_requested is raised (SIGINT/SIGTERM), at the first step after which the
+//    model is ready (SteppedModel::checkpoint_ready), the loop writes both, with the
 //    snapshot list of control.output and the wall time so far, to checkpoint->path; on a stop
 //    request it then throws RunInterrupted. With checkpoint->resume the loop starts from that
 //    file instead of t = 0: the model restores its state (SteppedModel::restore), the loop its

@@ -146,6 +146,7 @@ class ViscousPhase {
     kept_coarse_.reset();
     kept_for_ = 0;
   }
+  // Coarse levels built by this object (a test diagnostic: not checkpointed, not in the summary).
   long coarse_builds() const { return coarse_builds_; }
 
  private:

@@ -69,7 +69,9 @@ struct SolverTimers {
 // The state a checkpoint keeps (isph_state.cpp): every member step() and stable_time_step()
 // read from the previous step, and the counters and timers of the summary. A member added to
 // IsphSolver that step() carries over must be added here too (tests/unit/sph/test_isph_state.cpp
-// checks that a restored solver continues bit for bit).
+// checks that a restored solver continues bit for bit). The one exception, the viscous step's kept
+// coarse level, is handled by checkpoint_ready(): a checkpoint is taken only when the next step
+// rebuilds it.
 struct IsphState {
   std::vector<Vec2> position, velocity;
   std::vector<Vec2> previous_velocity;  // v^{n-1}: the viscous solve's extrapolated guess

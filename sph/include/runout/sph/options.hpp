@@ -110,7 +110,8 @@ struct SphOptions {
     ViscousStressForm stress = ViscousStressForm::deviatoric;
     double rtol = 1e-8;  // relative residual of the viscous solve (rtol)
     // The coupled preconditioner's coarse level (aggregation_cg.hpp) is built every this many
-    // steps and kept in between; 1 builds it every step (coarse_reuse_steps,
+    // steps (1 to 16) and kept in between; 1 builds it every step. A checkpoint waits for the end
+    // of a cycle, at most coarse_reuse_steps - 1 steps (coarse_reuse_steps,
     // doc/decisions/0036-viscous-coarse-level-kept-over-steps.md).
     long coarse_reuse_steps = 4;
     // eta_eff is capped at this ratio times the grid viscosity rho_0 h sqrt(g h), so that the

@@ -25,11 +25,12 @@
 #include <memory>
 #include <vector>
 
-#include "runout/sph/aggregation_cg.hpp"
 #include "runout/sph/kernel.hpp"
 #include "runout/sph/neighbour_search.hpp"
 
 namespace runout::sph {
+
+class CoupledCoarseLevel;  // aggregation_cg.hpp
 
 // Acceleration of eq. (11) without gravity, for fluid targets. `density` has one entry per real
 // point (walls: rho_0); `stress` one per fluid particle (walls: 0). `correction` empty: symmetric.
@@ -50,7 +51,8 @@ struct LinearSolveReport {
   long iterations = 0;
   double error = 0.0;  // relative residual reached
   bool success = true;
-  bool coarse_built = false;  // the deviatoric form built its coupled coarse level (not kept)
+  bool coarse_built =
+      false;  // the deviatoric form built a coupled coarse level (did not reuse one)
 };
 
 // The points of a step: [fluid | ghosts | wall dummies], as the operators index them.
