@@ -276,13 +276,13 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
       << " m\n"
       << "sph: predictor " << to_string(options.predictor.scheme) << ", stress gradient "
       << to_string(options.predictor.stress_gradient);
-  if (options.predictor.scheme == PredictorKind::semi_implicit)
-    out << "; implicit viscous step, rtol " << options.viscous.rtol
-        << (options.viscous.stress != ViscousStressForm::deviatoric ? std::string()
-            : options.viscous.coarse_reuse_steps == 1
-                ? ", coupled coarse level rebuilt every step"
-                : ", coupled coarse level rebuilt every " +
-                      std::to_string(options.viscous.coarse_reuse_steps) + " steps");
+  if (options.predictor.scheme == PredictorKind::semi_implicit) {
+    out << "; implicit viscous step, rtol " << options.viscous.rtol;
+    const long reuse = options.viscous.coarse_reuse_steps;
+    if (options.viscous.stress == ViscousStressForm::deviatoric)
+      out << ", coupled coarse level rebuilt every "
+          << (reuse == 1 ? std::string("step") : std::to_string(reuse) + " steps");
+  }
   out << "\n"
       << "sph: PPE eq. (18), source " << to_string(resolved_source(options.ppe.source, rheology))
       << (axisymmetric ? ", BiCGSTAB + two-level aggregation" : ", CG + two-level aggregation")

@@ -51,8 +51,7 @@ struct LinearSolveReport {
   long iterations = 0;
   double error = 0.0;  // relative residual reached
   bool success = true;
-  bool coarse_built =
-      false;  // the deviatoric form built a coupled coarse level (did not reuse one)
+  bool coarse_built = false;  // deviatoric form: a coupled coarse level built, not reused
 };
 
 // The points of a step: [fluid | ghosts | wall dummies], as the operators index them.
