@@ -601,6 +601,8 @@ class BlockSystem {
         if (kept) *kept = coupled_->usable() ? coupled_ : nullptr;
       }
       if (coupled_->usable()) {
+        multiplicative_ = coarse_space->correction == CoarseCorrection::multiplicative;
+        if (multiplicative_) smoothing_residual_.resize(matrix_z.rows(), 2);
         inverse_diagonal_.resize(matrix_z.rows(), 2);
         inverse_diagonal_.col(0) = matrix_x_.diagonal().cwiseInverse();
         inverse_diagonal_.col(1) = matrix_z_.diagonal().cwiseInverse();
@@ -619,22 +621,25 @@ class BlockSystem {
 
   bool coarse_built() const { return coarse_built_; }
 
+  // product = K x = A_d x + C(x).
   void multiply_block(const Eigen::MatrixXd& x, Eigen::MatrixXd& product) const {
-    if (shared_) {
-      multiply(matrix_z_, x, product);
-    } else {
-      Eigen::MatrixXd column(x.rows(), 1), result(x.rows(), 1);
-      column = x.col(0);
-      multiply(matrix_x_, column, result);
-      product.col(0) = result;
-      column = x.col(1);
-      multiply(matrix_z_, column, result);
-      product.col(1) = result;
-    }
+    multiply_diagonal_blocks(x, product);
     coupling_(x, product);
   }
 
+  // z = M2^-1 r (aggregation_cg.hpp).
   void precondition(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
+    if (coupled_ && multiplicative_) {
+      // z1 = D2^-1 r; z2 = z1 + Q (r - A_d z1); z = z2 + D2^-1 (r - A_d z2).
+      Eigen::MatrixXd& residual = smoothing_residual_;
+      z = inverse_diagonal_.cwiseProduct(r);
+      multiply_diagonal_blocks(z, residual);
+      residual = r - residual;
+      coupled_->add_correction(residual, z);
+      multiply_diagonal_blocks(z, residual);
+      z += inverse_diagonal_.cwiseProduct(r - residual);
+      return;
+    }
     if (coupled_) {
       z = inverse_diagonal_.cwiseProduct(r);
       coupled_->add_correction(r, z);
@@ -662,8 +667,25 @@ class BlockSystem {
  private:
   const RowMajorSparse& matrix_x_;
   const RowMajorSparse& matrix_z_;
+  // product = A_d x = [A_x x_0, A_z x_1].
+  void multiply_diagonal_blocks(const Eigen::MatrixXd& x, Eigen::MatrixXd& product) const {
+    if (shared_) {
+      multiply(matrix_z_, x, product);
+      return;
+    }
+    Eigen::MatrixXd column(x.rows(), 1), result(x.rows(), 1);
+    column = x.col(0);
+    multiply(matrix_x_, column, result);
+    product.col(0) = result;
+    column = x.col(1);
+    multiply(matrix_z_, column, result);
+    product.col(1) = result;
+  }
+
   const BlockOperator& coupling_;
   bool shared_;
+  bool multiplicative_ = false;                 // with coupled_: CoarseCorrection::multiplicative
+  mutable Eigen::MatrixXd smoothing_residual_;  // n x 2, scratch of the multiplicative cycle
   std::unique_ptr<SymmetricTwoLevel> symmetric_x_, symmetric_z_;
   std::unique_ptr<GeneralTwoLevel> general_x_, general_z_;
   std::shared_ptr<const CoupledCoarseLevel> coupled_;
@@ -723,6 +745,15 @@ void block_bicgstab(const BlockSystem& system, const Eigen::MatrixXd& rhs, Eigen
 }
 
 }  // namespace
+
+void apply_block_preconditioner(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
+                                const BlockOperator& coupling, bool symmetric,
+                                const CoupledCoarseSpace& coarse_space, const Eigen::MatrixXd& r,
+                                Eigen::MatrixXd& z) {
+  const BlockSystem system(matrix_x, matrix_z, coupling, symmetric, &coarse_space);
+  z.resize(r.rows(), 2);
+  system.precondition(r, z);
+}
 
 CgReport solve_block(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
                      const BlockOperator& coupling, bool symmetric, const Eigen::MatrixXd& rhs,

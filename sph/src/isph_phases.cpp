@@ -280,7 +280,8 @@ LinearSolveReport ViscousPhase::run(const StepContext& context, const PointCloud
       cloud.position, cloud.neighbours, cloud.ghost_layout(context.metric.axisymmetric),
       cloud.summed_count(), cloud.planar_mass, rheology.density_all, state.viscosity,
       context.kernel, options.ppe.epsilon2_over_h2 * h * h, dt, options.viscous.rtol,
-      options.ppe.max_iterations, velocity, &guess_, options.viscous.stress, &kept_coarse_);
+      options.ppe.max_iterations, velocity, &guess_, options.viscous.stress, &kept_coarse_,
+      options.viscous.coarse_correction);
   if (report.coarse_built) {
     ++coarse_builds_;
     kept_for_ = 0;

@@ -164,6 +164,10 @@ void read_predictor_and_viscous(common::CaseDocument& document, SphOptions& o) {
   o.viscous.rtol = v.number("rtol", o.viscous.rtol, Range{0.0, 1e-2, false, true}, "-");
   o.viscous.coarse_reuse_steps =
       v.integer("coarse_reuse_steps", o.viscous.coarse_reuse_steps, 1, 16);
+  o.viscous.coarse_correction =
+      v.choice("coarse_correction", "multiplicative", {"multiplicative", "additive"}) == "additive"
+          ? CoarseCorrection::additive
+          : CoarseCorrection::multiplicative;
   o.viscous.viscosity_ratio_cap =
       v.number("viscosity_ratio_cap", o.viscous.viscosity_ratio_cap, Range::positive(), "-");
 }

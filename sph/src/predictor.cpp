@@ -159,7 +159,7 @@ LinearSolveReport ghosted_viscous_step(
     const std::vector<double>& density, const std::vector<double>& viscosity,
     const CubicSplineKernel& kernel, double epsilon2, double dt, double rtol, long max_iterations,
     std::vector<Vec2>& velocity, const std::vector<Vec2>* initial_guess, ViscousStressForm form,
-    std::shared_ptr<const CoupledCoarseLevel>* kept_coarse) {
+    std::shared_ptr<const CoupledCoarseLevel>* kept_coarse, CoarseCorrection coarse_correction) {
   const std::size_t n = layout.fluid_count;
   if (n == 0) return LinearSolveReport{};
   std::vector<std::size_t> capacity(n);
@@ -194,6 +194,7 @@ LinearSolveReport ghosted_viscous_step(
       transpose.coarse_image(basis, -dt, blocks);
     };
     space.kept = kept_coarse;
+    space.correction = coarse_correction;
     const CgReport solve = solve_block(separate_r ? &matrix_r : nullptr, matrix_z, coupling,
                                        !separate_r, rhs, solution, rtol, max_iterations, &space);
     LinearSolveReport report = unpack(solve, solution, n, velocity);

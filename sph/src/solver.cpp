@@ -281,7 +281,10 @@ std::string enabled_features(const common::CaseSpec& spec, const SphOptions& opt
     const long reuse = options.viscous.coarse_reuse_steps;
     if (options.viscous.stress == ViscousStressForm::deviatoric)
       out << ", coupled coarse level rebuilt every "
-          << (reuse == 1 ? std::string("step") : std::to_string(reuse) + " steps");
+          << (reuse == 1 ? std::string("step") : std::to_string(reuse) + " steps") << ", "
+          << (options.viscous.coarse_correction == CoarseCorrection::multiplicative
+                  ? "multiplicative between Jacobi sweeps"
+                  : "additive");
   }
   out << "\n"
       << "sph: PPE eq. (18), source " << to_string(resolved_source(options.ppe.source, rheology))

@@ -26,7 +26,6 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
       reflected_(layout.reflected) {
   const std::size_t n = fluid_count_;
   const std::size_t pairs = n ? neighbours.end(n - 1) : 0;
-  gradient_weight_.resize(pairs);
   divergence_weight_.resize(pairs);
   inverse_density2_.resize(ghost_end_);
   for (std::size_t b = 0; b < ghost_end_; ++b)
@@ -34,8 +33,9 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
   inverse_density_.resize(n);
   for (std::size_t a = 0; a < n; ++a) inverse_density_[a] = 1.0 / density[a];
   const long nl = static_cast<long>(n);
-  // Per pair: (mu_b / rho_a) grad_a W_ab for the gradient, mu_b grad_a W_ab for the divergence;
-  // points beyond real_count (none in the step's lists) and the target itself weigh nothing.
+  // Per pair: mu_b grad_a W_ab, the weight of the divergence and, divided by rho_a, of the
+  // gradient (one array for both passes: it is what they stream); points beyond real_count (none
+  // in the step's lists) and the target itself weigh nothing.
   const PairKernel pair(neighbours, points, kernel);
 #pragma omp parallel for schedule(static)
   for (long ia = 0; ia < nl; ++ia) {
@@ -44,7 +44,6 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
       const std::size_t b = neighbours.indices[k];
       const Vec2 g = b < real_count && b != a ? pair.gradient(k, a, b) : Vec2{};
       const double mass = b < real_count ? planar_mass[b] : 0.0;
-      gradient_weight_[k] = (mass / density[a]) * g;
       divergence_weight_[k] = mass * g;
     }
   }
@@ -95,12 +94,16 @@ void TransposeStress::apply(const Eigen::MatrixXd& velocity, Eigen::MatrixXd& ac
     for (std::size_t k = neighbours_.begin(c); k < neighbours_.end(c); ++k) {
       const std::size_t d = neighbours_.indices[k];
       const Vec2 dv = point_velocity_[d] - vc;
-      const DoublePair w = load_pair(&gradient_weight_[k].x);
+      const DoublePair w = load_pair(&divergence_weight_[k].x);
       gx += broadcast(dv.x) * w;
       gy += broadcast(dv.y) * w;
-      if (axisymmetric) phi_gradient += (point_radial_rate_[d] - phi) * gradient_weight_[k];
+      if (axisymmetric) phi_gradient += (point_radial_rate_[d] - phi) * divergence_weight_[k];
     }
-    const double gxx = gx[0], gxy = gx[1], gyx = gy[0], gyy = gy[1];
+    // The volume mu_b / rho_c of the gradient: 1 / rho_c taken out of the sum.
+    const double inverse_density = inverse_density_[c];
+    const double gxx = inverse_density * gx[0], gxy = inverse_density * gx[1],
+                 gyx = inverse_density * gy[0], gyy = inverse_density * gy[1];
+    phi_gradient = inverse_density * phi_gradient;
     const double eta = viscosity_[c];
     // q = eta div v, with the hoop rate v_r / r = phi in the axisymmetric divergence (header).
     const double bulk = eta * (gxx + gyy + phi);
@@ -184,7 +187,7 @@ void TransposeStress::coarse_stress(std::size_t c, const CoarseBasis& basis,
   };
   Vec2 weight_sum{};
   for (std::size_t k = neighbours_.begin(c); k < neighbours_.end(c); ++k) {
-    const Vec2 w = gradient_weight_[k];
+    const Vec2 w = inverse_density_[c] * divergence_weight_[k];
     weight_sum += w;
     const std::size_t d = neighbours_.indices[k];
     if (d >= ghost_end_) continue;  // dummies: v = 0, phi = 0

@@ -1,7 +1,8 @@
 // The coupled two-level preconditioner of the deviatoric viscous step (sph/aggregation_cg.hpp,
 // solve_block with a CoupledCoarseSpace) on a lattice block over a dummy bed: the coarse image of
 // T computed by TransposeStress::coarse_image against probing, the zero self-coupling of T that
-// lets the fine level be the Morris diagonal, and the iterations saved on a stiff system.
+// lets the fine level be the Morris diagonal, the iterations saved on a stiff system, the
+// multiplicative cycle's symmetry and definiteness (coarse_correction.hpp), and a kept level.
 
 #include <gtest/gtest.h>
 
@@ -181,6 +182,7 @@ TEST(CoupledPreconditioner, StiffDeviatoricSystemNeedsFewerIterations) {
   space.coupling = [&](const CoarseBasis& basis, CoarseBlocks& blocks) {
     t.coarse_image(basis, -dt, blocks);
   };
+  space.correction = CoarseCorrection::additive;  // the coarse space alone makes the difference
   const double rtol = 1e-8;
   Eigen::MatrixXd old_solution = Eigen::MatrixXd::Zero(n, 2), new_solution = old_solution;
   const CgReport old_report =
@@ -202,13 +204,16 @@ TEST(CoupledPreconditioner, StiffDeviatoricSystemNeedsFewerIterations) {
 
 TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
   // The viscous step keeps the coarse level over a few steps (CoupledCoarseSpace::kept,
-  // doc/decisions/0036-viscous-coarse-level-kept-over-steps.md): M^-1 = D2^-1 + P2 A2_c^-1 P2^T
-  // with D2 of the current system and P2, A2_c of an earlier one is still SPD, so CG reaches the
-  // tolerance on the current system. Here the earlier system's eta differs from the current one
+  // doc/decisions/0036-viscous-coarse-level-kept-over-steps.md): M^-1 = D2^-1 + Q (additive) or
+  // the multiplicative cycle (coarse_correction.hpp), with D2 and A_d of the current system and
+  // Q = P2 A2_c^-1 P2^T of an earlier one, is still SPD, so CG reaches the tolerance on the
+  // current system. Here the earlier system's eta differs from the current one
   // by a random factor in [1/2, 2] at every particle (more than a step changes it; positions and
   // neighbours stay). The viscous part of K then lies within a factor 2 of the current one either
-  // way, so the kept coarse operator is spectrally within a factor 2 of the fresh one, the
-  // condition number of M K grows by at most 4 and the CG iterations by at most about 2.
+  // way, so the kept coarse operator is spectrally within a factor 2 of the fresh one, and so is
+  // Q; both forms of M^-1 are a fixed SPD part plus a congruence of Q, so M^-1 is within a
+  // factor 2 of the fresh one, the condition number of M K grows by at most 4 and the CG
+  // iterations by at most about 2.
   const CubicSplineKernel kernel(1.3 * kDx);
   const double dt = 1.0;
   const double eta_soft = kDensity * kDx * kDx / dt, eta_stiff = 1e3 * eta_soft;
@@ -243,64 +248,175 @@ TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
     };
     return s;
   };
-  const auto old_system = system_of(before), new_system = system_of(now);
-  const long n = new_system->a.rows();
   std::normal_distribution<double> normal;
-  Eigen::MatrixXd rhs(n, 2);
+  Eigen::MatrixXd rhs(now.fluid_count, 2);
   for (long i = 0; i < rhs.size(); ++i) rhs.data()[i] = normal(generator);
   const double rtol = 1e-8;
+  for (const CoarseCorrection correction :
+       {CoarseCorrection::additive, CoarseCorrection::multiplicative}) {
+    SCOPED_TRACE(correction == CoarseCorrection::additive ? "additive" : "multiplicative");
+    const auto old_system = system_of(before), new_system = system_of(now);
+    old_system->space.correction = new_system->space.correction = correction;
+    const long n = new_system->a.rows();
 
+    std::shared_ptr<const CoupledCoarseLevel> kept;
+    old_system->space.kept = &kept;
+    Eigen::MatrixXd old_solution = Eigen::MatrixXd::Zero(n, 2);
+    const CgReport first = solve_block(nullptr, old_system->a, old_system->coupling, true, rhs,
+                                       old_solution, rtol, 5000, &old_system->space);
+    ASSERT_TRUE(first.success);
+    EXPECT_TRUE(first.coarse_built);
+    ASSERT_TRUE(kept);
+    const CoupledCoarseLevel* built = kept.get();
+
+    Eigen::MatrixXd fresh = Eigen::MatrixXd::Zero(n, 2), reused = fresh;
+    const CgReport fresh_report = solve_block(nullptr, new_system->a, new_system->coupling, true,
+                                              rhs, fresh, rtol, 5000, &new_system->space);
+    new_system->space.kept = &kept;
+    const CgReport reused_report = solve_block(nullptr, new_system->a, new_system->coupling, true,
+                                               rhs, reused, rtol, 5000, &new_system->space);
+    ASSERT_TRUE(fresh_report.success);
+    EXPECT_TRUE(fresh_report.coarse_built);
+    ASSERT_TRUE(reused_report.success);
+    EXPECT_FALSE(reused_report.coarse_built);
+    EXPECT_EQ(kept.get(), built);  // kept, not replaced
+    Eigen::MatrixXd residual = new_system->a * reused;
+    new_system->coupling(reused, residual);
+    EXPECT_LE((rhs - residual).norm(), rtol * rhs.norm() * (1.0 + 1e-6));
+    EXPECT_LE(reused_report.iterations, 2 * fresh_report.iterations)
+        << "kept " << reused_report.iterations << ", fresh " << fresh_report.iterations;
+    std::printf("block-CG iterations: fresh coarse level %ld, kept from the other eta %ld\n",
+                fresh_report.iterations, reused_report.iterations);
+
+    // A system of another size builds its own level and keeps that.
+    const Block smaller = make_block(kernel, 20, 12, false, eta_soft, eta_stiff);
+    const auto small_system = system_of(smaller);
+    const Eigen::MatrixXd small_x = positions_of(smaller);
+    small_system->space.positions = &small_x;
+    small_system->space.correction = correction;
+    small_system->space.kept = &kept;
+    Eigen::MatrixXd small_rhs = Eigen::MatrixXd::Ones(small_system->a.rows(), 2);
+    Eigen::MatrixXd small_solution = Eigen::MatrixXd::Zero(small_system->a.rows(), 2);
+    const CgReport small_report =
+        solve_block(nullptr, small_system->a, small_system->coupling, true, small_rhs,
+                    small_solution, rtol, 5000, &small_system->space);
+    EXPECT_TRUE(small_report.success);
+    EXPECT_TRUE(small_report.coarse_built);
+    EXPECT_NE(kept.get(), built);
+
+    // A non-symmetric solve (BiCGSTAB, LU coarse factor) does not take a symmetric kept level.
+    const CoupledCoarseLevel* symmetric_level = kept.get();
+    small_solution.setZero();
+    const CgReport general_report =
+        solve_block(nullptr, small_system->a, small_system->coupling, false, small_rhs,
+                    small_solution, rtol, 5000, &small_system->space);
+    EXPECT_TRUE(general_report.success);
+    EXPECT_TRUE(general_report.coarse_built);
+    EXPECT_NE(kept.get(), symmetric_level);
+  }
+}
+
+TEST(CoupledPreconditioner, TheMultiplicativeCycleIsSymmetricPositiveDefiniteAndSavesIterations) {
+  // The multiplicative cycle (coarse_correction.hpp) is symmetric and positive definite for any
+  // coupling C and any positive semi-definite Q, so long as 2 D2 - A_d is positive definite; that
+  // holds for the Morris matrix, strictly diagonally dominant with a positive diagonal (asserted
+  // here row by row). Checked on the stiff system with a coarse level kept from an eta changed
+  // by a random factor in [1/2, 2] (a Q that is not the current system's): <y, M^-1 x> =
+  // <x, M^-1 y> to rounding and <x, M^-1 x> > 0 for random x, y. The cycle smooths with A_d
+  // between the coarse corrections, so CG needs fewer iterations than with the additive form:
+  // measured 35 against 54 when written (Group A a = 0.6 at 1 mm, 30 764 against 55 843 over a
+  // run to rest, doc/decisions/0037-viscous-multiplicative-coarse-correction.md); asserted at
+  // most 3/4, on the same solution within the tolerance.
+  const CubicSplineKernel kernel(1.3 * kDx);
+  const double dt = 1.0;
+  const double eta_soft = kDensity * kDx * kDx / dt, eta_stiff = 1e3 * eta_soft;
+  const Block now = make_block(kernel, 50, 30, false, eta_soft, eta_stiff);
+  Block before = now;
+  std::mt19937_64 generator(11);
+  std::uniform_real_distribution<double> exponent(-1.0, 1.0);
+  for (double& eta : before.viscosity) eta *= std::pow(2.0, exponent(generator));
+  const RowMajorSparse a = morris_matrix(now, kernel, dt);
+  for (long i = 0; i < a.rows(); ++i) {
+    double off_diagonal = 0.0;
+    for (RowMajorSparse::InnerIterator it(a, i); it; ++it)
+      if (it.col() != i) off_diagonal += std::abs(it.value());
+    ASSERT_GT(a.coeff(i, i) - off_diagonal, 0.0) << "row " << i;
+  }
+  const TransposeStress t(now.points, now.neighbours, now.layout, now.points.size(), now.mass,
+                          now.density, now.viscosity, kernel);
+  const TransposeStress t_before(before.points, before.neighbours, before.layout,
+                                 before.points.size(), before.mass, before.density,
+                                 before.viscosity, kernel);
+  const RowMajorSparse a_before = morris_matrix(before, kernel, dt);
+  const BlockOperator coupling = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& product) {
+    Eigen::MatrixXd tx(x.rows(), 2);
+    t.apply(x, tx);
+    product -= dt * tx;
+  };
+  const BlockOperator coupling_before = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& product) {
+    Eigen::MatrixXd tx(x.rows(), 2);
+    t_before.apply(x, tx);
+    product -= dt * tx;
+  };
+  const Eigen::MatrixXd positions = positions_of(now);
+  const long n = a.rows();
+  std::normal_distribution<double> normal;
+  auto random_block = [&]() {
+    Eigen::MatrixXd x(n, 2);
+    for (long i = 0; i < x.size(); ++i) x.data()[i] = normal(generator);
+    return x;
+  };
+  auto dot = [](const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {
+    return (x.array() * y.array()).sum();
+  };
+
+  // A level kept from `before`, then applied to the current system.
   std::shared_ptr<const CoupledCoarseLevel> kept;
-  old_system->space.kept = &kept;
-  Eigen::MatrixXd old_solution = Eigen::MatrixXd::Zero(n, 2);
-  const CgReport first = solve_block(nullptr, old_system->a, old_system->coupling, true, rhs,
-                                     old_solution, rtol, 5000, &old_system->space);
-  ASSERT_TRUE(first.success);
-  EXPECT_TRUE(first.coarse_built);
+  CoupledCoarseSpace space_before;
+  space_before.positions = &positions;
+  space_before.coupling = [&](const CoarseBasis& basis, CoarseBlocks& blocks) {
+    t_before.coarse_image(basis, -dt, blocks);
+  };
+  space_before.kept = &kept;
+  Eigen::MatrixXd probe = random_block(), image;
+  apply_block_preconditioner(nullptr, a_before, coupling_before, true, space_before, probe, image);
   ASSERT_TRUE(kept);
-  const CoupledCoarseLevel* built = kept.get();
+  CoupledCoarseSpace space;
+  space.positions = &positions;
+  space.coupling = [&](const CoarseBasis& basis, CoarseBlocks& blocks) {
+    t.coarse_image(basis, -dt, blocks);
+  };
+  space.kept = &kept;
+  ASSERT_EQ(space.correction, CoarseCorrection::multiplicative);  // the default
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::MatrixXd x = random_block(), y = random_block();
+    Eigen::MatrixXd mx, my;
+    apply_block_preconditioner(nullptr, a, coupling, true, space, x, mx);
+    apply_block_preconditioner(nullptr, a, coupling, true, space, y, my);
+    const double scale = std::sqrt(dot(x, mx) * dot(y, my));
+    EXPECT_NEAR(dot(y, mx), dot(x, my), 1e-12 * scale) << "trial " << trial;
+    EXPECT_GT(dot(x, mx), 0.0) << "trial " << trial;
+  }
 
-  Eigen::MatrixXd fresh = Eigen::MatrixXd::Zero(n, 2), reused = fresh;
-  const CgReport fresh_report = solve_block(nullptr, new_system->a, new_system->coupling, true, rhs,
-                                            fresh, rtol, 5000, &new_system->space);
-  new_system->space.kept = &kept;
-  const CgReport reused_report = solve_block(nullptr, new_system->a, new_system->coupling, true,
-                                             rhs, reused, rtol, 5000, &new_system->space);
-  ASSERT_TRUE(fresh_report.success);
-  EXPECT_TRUE(fresh_report.coarse_built);
-  ASSERT_TRUE(reused_report.success);
-  EXPECT_FALSE(reused_report.coarse_built);
-  EXPECT_EQ(kept.get(), built);  // kept, not replaced
-  Eigen::MatrixXd residual = new_system->a * reused;
-  new_system->coupling(reused, residual);
+  // Fresh levels of the current system: multiplicative against additive.
+  const Eigen::MatrixXd rhs = random_block();
+  const double rtol = 1e-8;
+  space.kept = nullptr;
+  Eigen::MatrixXd multiplicative = Eigen::MatrixXd::Zero(n, 2), additive = multiplicative;
+  const CgReport multiplicative_report =
+      solve_block(nullptr, a, coupling, true, rhs, multiplicative, rtol, 5000, &space);
+  space.correction = CoarseCorrection::additive;
+  const CgReport additive_report =
+      solve_block(nullptr, a, coupling, true, rhs, additive, rtol, 5000, &space);
+  ASSERT_TRUE(multiplicative_report.success);
+  ASSERT_TRUE(additive_report.success);
+  EXPECT_FALSE(multiplicative_report.fallback);
+  Eigen::MatrixXd residual = a * multiplicative;
+  coupling(multiplicative, residual);
   EXPECT_LE((rhs - residual).norm(), rtol * rhs.norm() * (1.0 + 1e-6));
-  EXPECT_LE(reused_report.iterations, 2 * fresh_report.iterations)
-      << "kept " << reused_report.iterations << ", fresh " << fresh_report.iterations;
-  std::printf("block-CG iterations: fresh coarse level %ld, kept from the other eta %ld\n",
-              fresh_report.iterations, reused_report.iterations);
-
-  // A system of another size builds its own level and keeps that.
-  const Block smaller = make_block(kernel, 20, 12, false, eta_soft, eta_stiff);
-  const auto small_system = system_of(smaller);
-  const Eigen::MatrixXd small_x = positions_of(smaller);
-  small_system->space.positions = &small_x;
-  small_system->space.kept = &kept;
-  Eigen::MatrixXd small_rhs = Eigen::MatrixXd::Ones(small_system->a.rows(), 2);
-  Eigen::MatrixXd small_solution = Eigen::MatrixXd::Zero(small_system->a.rows(), 2);
-  const CgReport small_report =
-      solve_block(nullptr, small_system->a, small_system->coupling, true, small_rhs, small_solution,
-                  rtol, 5000, &small_system->space);
-  EXPECT_TRUE(small_report.success);
-  EXPECT_TRUE(small_report.coarse_built);
-  EXPECT_NE(kept.get(), built);
-
-  // A non-symmetric solve (BiCGSTAB, LU coarse factor) does not take a symmetric kept level.
-  const CoupledCoarseLevel* symmetric_level = kept.get();
-  small_solution.setZero();
-  const CgReport general_report =
-      solve_block(nullptr, small_system->a, small_system->coupling, false, small_rhs,
-                  small_solution, rtol, 5000, &small_system->space);
-  EXPECT_TRUE(general_report.success);
-  EXPECT_TRUE(general_report.coarse_built);
-  EXPECT_NE(kept.get(), symmetric_level);
+  EXPECT_LE(4 * multiplicative_report.iterations, 3 * additive_report.iterations)
+      << "multiplicative " << multiplicative_report.iterations << ", additive "
+      << additive_report.iterations;
+  std::printf("block-CG iterations: additive %ld, multiplicative %ld\n", additive_report.iterations,
+              multiplicative_report.iterations);
 }

@@ -28,6 +28,8 @@ TEST(SphOptions, ReadsKeysAndDefaults) {
   EXPECT_EQ(o.ppe.wall_neumann, WallNeumannKind::hydrostatic);
   EXPECT_EQ(o.ppe.pressure_gradient, PressureGradientKind::symmetric);
   EXPECT_TRUE(o.run.end_when_stopped);
+  // doc/decisions/0037-viscous-multiplicative-coarse-correction.md
+  EXPECT_EQ(o.viscous.coarse_correction, CoarseCorrection::multiplicative);
   document.reject_unknown_keys();  // every key above was read
 }
 
@@ -47,9 +49,11 @@ TEST(SphOptions, DottedOverridesReachTheSubTables) {
   auto document = CaseDocument::from_string("[sph]\nspacing_m = 2e-3\n", "set.toml");
   document.apply_override("sph.ppe.source=mixed");
   document.apply_override("sph.time_step.cfl=0.05");
+  document.apply_override("sph.viscous.coarse_correction=additive");
   const SphOptions o = read_options(document);
   EXPECT_EQ(o.ppe.source, PpeSourceKind::mixed);
   EXPECT_EQ(o.time_step.cfl, 0.05);
+  EXPECT_EQ(o.viscous.coarse_correction, CoarseCorrection::additive);
   document.reject_unknown_keys();
 }
 

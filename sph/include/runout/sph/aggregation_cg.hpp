@@ -26,6 +26,8 @@
 #include <memory>
 #include <vector>
 
+#include "runout/sph/coarse_correction.hpp"
+
 namespace runout::sph {
 
 using RowMajorSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
@@ -65,8 +67,10 @@ CgReport solve_general(const RowMajorSparse& matrix, const Eigen::VectorXd& rhs,
 // continuum); the others use BiCGSTAB. Stopping rule: ||B - A X||_F <= rtol ||B||_F.
 //
 // Preconditioner without `coarse_space`: the two-level M of each diagonal block, one per column;
-// it does not see C. With it (the viscous step), the coupled two-level preconditioner
+// it does not see C. With it (the viscous step), the coupled two-level preconditioner, in the
+// additive form
 //   M2^-1 = D2^-1 + P2 (P2^T K P2)^-1 P2^T,   K = blockdiag(A_x, A_z) + C,
+// or, by default, that coarse correction between two Jacobi sweeps (coarse_correction.hpp),
 // D2 = blockdiag(diag A_x, diag A_z) (C's self-coupling of a particle is zero, planar: (T v)_x
 // depends on v_y alone and the 2 x 2 diagonal block of T at a particle cancels pair by pair),
 // and P2 the CoarseBasis below: on the aggregates of A_z, the constants of both components and the
@@ -122,6 +126,8 @@ class CoupledCoarseLevel;
 struct CoupledCoarseSpace {
   const Eigen::MatrixXd* positions = nullptr;  // n x 2
   CoarseCoupling coupling;
+  // Additive or multiplicative use of the level (coarse_correction.hpp).
+  CoarseCorrection correction = CoarseCorrection::multiplicative;
   // With `kept`: solve_block uses *kept when it holds a level for this number of rows and this
   // symmetry, and otherwise builds one from the current system and stores it there (or nullptr,
   // if it is not usable: the per-component preconditioner is then built every time).
@@ -131,6 +137,13 @@ CgReport solve_block(const RowMajorSparse* matrix_x, const RowMajorSparse& matri
                      const BlockOperator& coupling, bool symmetric, const Eigen::MatrixXd& rhs,
                      Eigen::MatrixXd& solution, double rtol, long max_iterations,
                      const CoupledCoarseSpace* coarse_space = nullptr);
+
+// z = M2^-1 r, the preconditioner solve_block builds for this system (a test of its symmetry and
+// definiteness; not used by the solvers). With a kept level in `coarse_space`, that one.
+void apply_block_preconditioner(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
+                                const BlockOperator& coupling, bool symmetric,
+                                const CoupledCoarseSpace& coarse_space, const Eigen::MatrixXd& r,
+                                Eigen::MatrixXd& z);
 
 // P2^T C P2 by probing: C applied to every basis function (N products of C; a reference for
 // tests, too slow for a step).

@@ -114,6 +114,10 @@ struct SphOptions {
     // of a cycle, at most coarse_reuse_steps - 1 steps (coarse_reuse_steps,
     // doc/decisions/0036-viscous-coarse-level-kept-over-steps.md).
     long coarse_reuse_steps = 4;
+    // How that level enters the preconditioner: multiplicative, between two Jacobi sweeps on the
+    // Morris blocks, or additive (coarse_correction.hpp; coarse_correction,
+    // doc/decisions/0037-viscous-multiplicative-coarse-correction.md).
+    CoarseCorrection coarse_correction = CoarseCorrection::multiplicative;
     // eta_eff is capped at this ratio times the grid viscosity rho_0 h sqrt(g h), so that the
     // conditioning of the implicit viscous solve stays bounded (viscosity_ratio_cap).
     double viscosity_ratio_cap = 1e6;

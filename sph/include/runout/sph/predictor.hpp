@@ -25,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "runout/sph/coarse_correction.hpp"
 #include "runout/sph/kernel.hpp"
 #include "runout/sph/neighbour_search.hpp"
 
@@ -77,7 +78,8 @@ struct GhostLayout {
 // component's own, non-symmetric one (two-level BiCGSTAB per component, aggregation_cg.hpp;
 // the iterations of both are summed). The ISPH step calls it for every cloud, with or without
 // ghosts (point_cloud.hpp). `kept_coarse` (deviatoric form): the coupled preconditioner's coarse
-// level to use, or to build and store (CoupledCoarseSpace::kept, aggregation_cg.hpp).
+// level to use, or to build and store (CoupledCoarseSpace::kept, aggregation_cg.hpp), and
+// `coarse_correction` how it enters the preconditioner (coarse_correction.hpp).
 LinearSolveReport ghosted_viscous_step(
     const std::vector<Vec2>& points, const NeighbourList& neighbours, const GhostLayout& layout,
     std::size_t real_count, const std::vector<double>& planar_mass,
@@ -85,6 +87,7 @@ LinearSolveReport ghosted_viscous_step(
     const CubicSplineKernel& kernel, double epsilon2, double dt, double rtol, long max_iterations,
     std::vector<Vec2>& velocity, const std::vector<Vec2>* initial_guess = nullptr,
     ViscousStressForm form = ViscousStressForm::laplacian,
-    std::shared_ptr<const CoupledCoarseLevel>* kept_coarse = nullptr);
+    std::shared_ptr<const CoupledCoarseLevel>* kept_coarse = nullptr,
+    CoarseCorrection coarse_correction = CoarseCorrection::multiplicative);
 
 }  // namespace runout::sph

@@ -77,8 +77,9 @@ class TransposeStress {
   std::size_t ghost_end_;
   const std::vector<std::size_t>* ghost_parent_;
   bool reflected_;
-  std::vector<Vec2> gradient_weight_;     // (mu_b / rho_a) grad_a W_ab per neighbour-list entry
-  std::vector<Vec2> divergence_weight_;   // mu_b grad_a W_ab per neighbour-list entry
+  // mu_b grad_a W_ab per neighbour-list entry: the divergence's weight, and over rho_a the
+  // gradient's.
+  std::vector<Vec2> divergence_weight_;
   std::vector<double> inverse_density2_;  // 1/rho^2 of fluid and ghosts
   std::vector<double> inverse_density_;   // 1/rho of the fluid
   std::vector<double> radius_;            // r_a of the fluid particles (axisymmetric), else empty
