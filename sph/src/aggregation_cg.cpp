@@ -7,6 +7,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -53,6 +54,20 @@ std::vector<int> aggregate_nodes(const RowMajorSparse& matrix, int& count) {
   return joined;
 }
 
+// y = A x for one column of n values.
+void multiply_column(const RowMajorSparse& matrix, const double* x, double* y) {
+  const long n = matrix.rows();
+  const int* outer = matrix.outerIndexPtr();
+  const int* inner = matrix.innerIndexPtr();
+  const double* value = matrix.valuePtr();
+#pragma omp parallel for schedule(static) if (n > 2000)
+  for (long i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * x[inner[k]];
+    y[i] = s;
+  }
+}
+
 // product = A X for all columns at once: each row of A is read once (Eigen's sparse * dense
 // product loops over the columns outside the rows). Rows in parallel; each row sums in a fixed
 // order, so the result does not depend on the number of threads.
@@ -79,16 +94,7 @@ void multiply(const RowMajorSparse& matrix, const Eigen::MatrixXd& x, Eigen::Mat
     }
     return;
   }
-  for (long c = 0; c < columns; ++c) {
-    const double* xc = x0 + c * n;
-    double* yc = y0 + c * n;
-#pragma omp parallel for schedule(static) if (n > 2000)
-    for (long i = 0; i < n; ++i) {
-      double s = 0.0;
-      for (int k = outer[i]; k < outer[i + 1]; ++k) s += value[k] * xc[inner[k]];
-      yc[i] = s;
-    }
-  }
+  for (long c = 0; c < columns; ++c) multiply_column(matrix, x0 + c * n, y0 + c * n);
 }
 
 // The members of every aggregate J of `aggregate` (count aggregates), member[first[J] ..
@@ -627,8 +633,9 @@ class BlockSystem {
     coupling_(x, product);
   }
 
-  // z = M2^-1 r (aggregation_cg.hpp).
+  // z = M2^-1 r (aggregation_cg.hpp); r and z are distinct matrices.
   void precondition(const Eigen::MatrixXd& r, Eigen::MatrixXd& z) const {
+    assert(&r != &z);
     if (coupled_ && multiplicative_) {
       // z1 = D2^-1 r; z2 = z1 + Q (r - A_d z1); z = z2 + D2^-1 (r - A_d z2).
       Eigen::MatrixXd& residual = smoothing_residual_;
@@ -673,13 +680,8 @@ class BlockSystem {
       multiply(matrix_z_, x, product);
       return;
     }
-    Eigen::MatrixXd column(x.rows(), 1), result(x.rows(), 1);
-    column = x.col(0);
-    multiply(matrix_x_, column, result);
-    product.col(0) = result;
-    column = x.col(1);
-    multiply(matrix_z_, column, result);
-    product.col(1) = result;
+    multiply_column(matrix_x_, x.col(0).data(), product.col(0).data());
+    multiply_column(matrix_z_, x.col(1).data(), product.col(1).data());
   }
 
   const BlockOperator& coupling_;

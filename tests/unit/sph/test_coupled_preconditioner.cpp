@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -104,6 +105,53 @@ BlockOperator apply_of(const TransposeStress& t) {
   };
 }
 
+// The stiff system's block: a stiff base under a soft top, dt eta / (rho dx^2) from 1 to 10^3
+// at dt = kStiffDt, the granular column's regime.
+constexpr double kStiffDt = 1.0;  // [s]
+Block stiff_block(const CubicSplineKernel& kernel, int columns, int rows) {
+  const double eta_soft = kDensity * kDx * kDx / kStiffDt;
+  return make_block(kernel, columns, rows, false, eta_soft, 1e3 * eta_soft);
+}
+
+// The viscous system of a block: K = (I - dt L) - dt T, its coupling and its coarse space on
+// `positions` (n x 2, kept alive by the caller).
+struct System {
+  TransposeStress t;
+  RowMajorSparse a;
+  BlockOperator coupling;
+  CoupledCoarseSpace space;
+};
+
+std::unique_ptr<System> system_of(const Block& b, const CubicSplineKernel& kernel, double dt,
+                                  const Eigen::MatrixXd& positions) {
+  auto s = std::make_unique<System>(
+      System{TransposeStress(b.points, b.neighbours, b.layout, b.points.size(), b.mass, b.density,
+                             b.viscosity, kernel),
+             morris_matrix(b, kernel, dt),
+             {},
+             {}});
+  System* p = s.get();
+  p->coupling = [p, dt](const Eigen::MatrixXd& v, Eigen::MatrixXd& product) {
+    Eigen::MatrixXd tv(v.rows(), 2);
+    p->t.apply(v, tv);
+    product -= dt * tv;
+  };
+  p->space.positions = &positions;
+  p->space.coupling = [p, dt](const CoarseBasis& basis, CoarseBlocks& blocks) {
+    p->t.coarse_image(basis, -dt, blocks);
+  };
+  return s;
+}
+
+// A copy of `b` whose eta differs by a random factor in [1/2, 2] at every particle: an earlier
+// step's system, more different than a step makes it (positions and neighbours stay).
+Block with_scattered_eta(const Block& b, std::mt19937_64& generator) {
+  Block scattered = b;
+  std::uniform_real_distribution<double> exponent(-1.0, 1.0);
+  for (double& eta : scattered.viscosity) eta *= std::pow(2.0, exponent(generator));
+  return scattered;
+}
+
 }  // namespace
 
 TEST(CoupledPreconditioner, CoarseImageOfTEqualsProbing) {
@@ -160,9 +208,8 @@ TEST(CoupledPreconditioner, StiffDeviatoricSystemNeedsFewerIterations) {
   // most 2/3 of the block-CG iterations (measured 54 against 96 when written; on Group A at 1 mm,
   // 34 against 91, doc/numerics.md §1.11), and to the same solution within the tolerance.
   const CubicSplineKernel kernel(1.3 * kDx);
-  const double dt = 1.0;
-  const double eta_soft = kDensity * kDx * kDx / dt, eta_stiff = 1e3 * eta_soft;
-  const Block b = make_block(kernel, 50, 30, false, eta_soft, eta_stiff);
+  const double dt = kStiffDt;
+  const Block b = stiff_block(kernel, 50, 30);
   const TransposeStress t(b.points, b.neighbours, b.layout, b.points.size(), b.mass, b.density,
                           b.viscosity, kernel);
   const RowMajorSparse a = morris_matrix(b, kernel, dt);
@@ -215,39 +262,11 @@ TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
   // factor 2 of the fresh one, the condition number of M K grows by at most 4 and the CG
   // iterations by at most about 2.
   const CubicSplineKernel kernel(1.3 * kDx);
-  const double dt = 1.0;
-  const double eta_soft = kDensity * kDx * kDx / dt, eta_stiff = 1e3 * eta_soft;
-  const Block now = make_block(kernel, 40, 24, false, eta_soft, eta_stiff);
-  Block before = now;
+  const double dt = kStiffDt;
+  const Block now = stiff_block(kernel, 40, 24);
   std::mt19937_64 generator(9);
-  std::uniform_real_distribution<double> exponent(-1.0, 1.0);
-  for (double& eta : before.viscosity) eta *= std::pow(2.0, exponent(generator));
+  const Block before = with_scattered_eta(now, generator);
   const Eigen::MatrixXd x = positions_of(now);
-  struct System {
-    TransposeStress t;
-    RowMajorSparse a;
-    BlockOperator coupling;
-    CoupledCoarseSpace space;
-  };
-  auto system_of = [&](const Block& b) {
-    auto s = std::make_unique<System>(
-        System{TransposeStress(b.points, b.neighbours, b.layout, b.points.size(), b.mass, b.density,
-                               b.viscosity, kernel),
-               morris_matrix(b, kernel, dt),
-               {},
-               {}});
-    System* p = s.get();
-    p->coupling = [p, dt](const Eigen::MatrixXd& v, Eigen::MatrixXd& product) {
-      Eigen::MatrixXd tv(v.rows(), 2);
-      p->t.apply(v, tv);
-      product -= dt * tv;
-    };
-    p->space.positions = &x;
-    p->space.coupling = [p, dt](const CoarseBasis& basis, CoarseBlocks& blocks) {
-      p->t.coarse_image(basis, -dt, blocks);
-    };
-    return s;
-  };
   std::normal_distribution<double> normal;
   Eigen::MatrixXd rhs(now.fluid_count, 2);
   for (long i = 0; i < rhs.size(); ++i) rhs.data()[i] = normal(generator);
@@ -255,7 +274,8 @@ TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
   for (const CoarseCorrection correction :
        {CoarseCorrection::additive, CoarseCorrection::multiplicative}) {
     SCOPED_TRACE(correction == CoarseCorrection::additive ? "additive" : "multiplicative");
-    const auto old_system = system_of(before), new_system = system_of(now);
+    const auto old_system = system_of(before, kernel, dt, x),
+               new_system = system_of(now, kernel, dt, x);
     old_system->space.correction = new_system->space.correction = correction;
     const long n = new_system->a.rows();
 
@@ -289,10 +309,9 @@ TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
                 fresh_report.iterations, reused_report.iterations);
 
     // A system of another size builds its own level and keeps that.
-    const Block smaller = make_block(kernel, 20, 12, false, eta_soft, eta_stiff);
-    const auto small_system = system_of(smaller);
+    const Block smaller = stiff_block(kernel, 20, 12);
     const Eigen::MatrixXd small_x = positions_of(smaller);
-    small_system->space.positions = &small_x;
+    const auto small_system = system_of(smaller, kernel, dt, small_x);
     small_system->space.correction = correction;
     small_system->space.kept = &kept;
     Eigen::MatrixXd small_rhs = Eigen::MatrixXd::Ones(small_system->a.rows(), 2);
@@ -316,107 +335,100 @@ TEST(CoupledPreconditioner, AKeptCoarseLevelPreconditionsTheNextSystem) {
   }
 }
 
-TEST(CoupledPreconditioner, TheMultiplicativeCycleIsSymmetricPositiveDefiniteAndSavesIterations) {
+TEST(CoupledPreconditioner, TheMultiplicativeCycleIsSymmetricPositiveDefinite) {
   // The multiplicative cycle (coarse_correction.hpp) is symmetric and positive definite for any
-  // coupling C and any positive semi-definite Q, so long as 2 D2 - A_d is positive definite; that
-  // holds for the Morris matrix, strictly diagonally dominant with a positive diagonal (asserted
-  // here row by row). Checked on the stiff system with a coarse level kept from an eta changed
-  // by a random factor in [1/2, 2] (a Q that is not the current system's): <y, M^-1 x> =
-  // <x, M^-1 y> to rounding and <x, M^-1 x> > 0 for random x, y. The cycle smooths with A_d
-  // between the coarse corrections, so CG needs fewer iterations than with the additive form:
-  // measured 35 against 54 when written (Group A a = 0.6 at 1 mm, 30 764 against 55 843 over a
-  // run to rest, doc/decisions/0037-viscous-multiplicative-coarse-correction.md); asserted at
-  // most 3/4, on the same solution within the tolerance.
+  // coupling C and any positive semi-definite Q, so long as A_d is symmetric and 2 D2 - A_d
+  // positive definite (the Morris matrix: strictly diagonally dominant, positive diagonal). Here
+  // Q is kept from a system whose eta differs by a random factor in [1/2, 2] (not the current
+  // system's, as in a step that reuses the level) and M^-1 is formed column by column: it must be
+  // symmetric to rounding and its smallest eigenvalue positive. (The cycle without its second
+  // sweep, z = z2, fails the first check: measured asymmetry 0.07 of the norm.)
   const CubicSplineKernel kernel(1.3 * kDx);
-  const double dt = 1.0;
-  const double eta_soft = kDensity * kDx * kDx / dt, eta_stiff = 1e3 * eta_soft;
-  const Block now = make_block(kernel, 50, 30, false, eta_soft, eta_stiff);
-  Block before = now;
+  const double dt = kStiffDt;
+  const Block now = stiff_block(kernel, 14, 10);
   std::mt19937_64 generator(11);
-  std::uniform_real_distribution<double> exponent(-1.0, 1.0);
-  for (double& eta : before.viscosity) eta *= std::pow(2.0, exponent(generator));
-  const RowMajorSparse a = morris_matrix(now, kernel, dt);
-  for (long i = 0; i < a.rows(); ++i) {
-    double off_diagonal = 0.0;
-    for (RowMajorSparse::InnerIterator it(a, i); it; ++it)
-      if (it.col() != i) off_diagonal += std::abs(it.value());
-    ASSERT_GT(a.coeff(i, i) - off_diagonal, 0.0) << "row " << i;
-  }
-  const TransposeStress t(now.points, now.neighbours, now.layout, now.points.size(), now.mass,
-                          now.density, now.viscosity, kernel);
-  const TransposeStress t_before(before.points, before.neighbours, before.layout,
-                                 before.points.size(), before.mass, before.density,
-                                 before.viscosity, kernel);
-  const RowMajorSparse a_before = morris_matrix(before, kernel, dt);
-  const BlockOperator coupling = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& product) {
-    Eigen::MatrixXd tx(x.rows(), 2);
-    t.apply(x, tx);
-    product -= dt * tx;
-  };
-  const BlockOperator coupling_before = [&](const Eigen::MatrixXd& x, Eigen::MatrixXd& product) {
-    Eigen::MatrixXd tx(x.rows(), 2);
-    t_before.apply(x, tx);
-    product -= dt * tx;
-  };
+  const Block before = with_scattered_eta(now, generator);
   const Eigen::MatrixXd positions = positions_of(now);
-  const long n = a.rows();
-  std::normal_distribution<double> normal;
-  auto random_block = [&]() {
-    Eigen::MatrixXd x(n, 2);
-    for (long i = 0; i < x.size(); ++i) x.data()[i] = normal(generator);
-    return x;
-  };
-  auto dot = [](const Eigen::MatrixXd& x, const Eigen::MatrixXd& y) {
-    return (x.array() * y.array()).sum();
-  };
-
-  // A level kept from `before`, then applied to the current system.
+  const auto current = system_of(now, kernel, dt, positions);
+  const auto earlier = system_of(before, kernel, dt, positions);
+  const long n = current->a.rows();
   std::shared_ptr<const CoupledCoarseLevel> kept;
-  CoupledCoarseSpace space_before;
-  space_before.positions = &positions;
-  space_before.coupling = [&](const CoarseBasis& basis, CoarseBlocks& blocks) {
-    t_before.coarse_image(basis, -dt, blocks);
-  };
-  space_before.kept = &kept;
-  Eigen::MatrixXd probe = random_block(), image;
-  apply_block_preconditioner(nullptr, a_before, coupling_before, true, space_before, probe, image);
+  earlier->space.kept = &kept;
+  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n, 2), image;
+  apply_block_preconditioner(nullptr, earlier->a, earlier->coupling, true, earlier->space, unit,
+                             image);
   ASSERT_TRUE(kept);
-  CoupledCoarseSpace space;
-  space.positions = &positions;
-  space.coupling = [&](const CoarseBasis& basis, CoarseBlocks& blocks) {
-    t.coarse_image(basis, -dt, blocks);
-  };
-  space.kept = &kept;
-  ASSERT_EQ(space.correction, CoarseCorrection::multiplicative);  // the default
-  for (int trial = 0; trial < 5; ++trial) {
-    const Eigen::MatrixXd x = random_block(), y = random_block();
-    Eigen::MatrixXd mx, my;
-    apply_block_preconditioner(nullptr, a, coupling, true, space, x, mx);
-    apply_block_preconditioner(nullptr, a, coupling, true, space, y, my);
-    const double scale = std::sqrt(dot(x, mx) * dot(y, my));
-    EXPECT_NEAR(dot(y, mx), dot(x, my), 1e-12 * scale) << "trial " << trial;
-    EXPECT_GT(dot(x, mx), 0.0) << "trial " << trial;
+  const CoupledCoarseLevel* level = kept.get();
+  current->space.kept = &kept;
+  ASSERT_EQ(current->space.correction, CoarseCorrection::multiplicative);  // the default
+  Eigen::MatrixXd inverse(2 * n, 2 * n);  // M^-1 on [x components; y components]
+  for (long column = 0; column < 2 * n; ++column) {
+    unit.setZero();
+    unit(column % n, column / n) = 1.0;
+    apply_block_preconditioner(nullptr, current->a, current->coupling, true, current->space, unit,
+                               image);
+    inverse.col(column) << image.col(0), image.col(1);
   }
+  EXPECT_EQ(kept.get(), level);  // the earlier system's Q, not rebuilt
+  const double scale = inverse.norm();
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT((inverse - inverse.transpose()).norm(), 1e-12 * scale);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (inverse + inverse.transpose()),
+                                                             Eigen::EigenvaluesOnly);
+  EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0) << "largest " << eigen.eigenvalues().maxCoeff();
+}
 
-  // Fresh levels of the current system: multiplicative against additive.
-  const Eigen::MatrixXd rhs = random_block();
+TEST(CoupledPreconditioner, TheMultiplicativeCycleSavesIterations) {
+  // The cycle smooths with A_d between the coarse corrections, so the Krylov method needs fewer
+  // iterations than with the additive form, on the stiff system with fresh levels: measured 35
+  // against 53 CG iterations and 14 against 24 BiCGSTAB iterations when written (Group A a = 0.6
+  // at 1 mm, 30 764 against 55 843 over a run to rest,
+  // doc/decisions/0037-viscous-multiplicative-coarse-correction.md); asserted at most 3/4. Both
+  // reach the tolerance, and their solutions agree within 2 rtol ||B||, which ||K^-1|| <= 1 would
+  // give (K is I plus dt times a dissipative operator; checked here, not proven for the discrete
+  // coupled K).
+  // The same for the non-symmetric path (BiCGSTAB) with a separate x matrix, A_x = A_z plus a
+  // positive diagonal like the axisymmetric hoop term, which the cycle sweeps per component.
+  const CubicSplineKernel kernel(1.3 * kDx);
+  const double dt = kStiffDt;
+  const Block now = stiff_block(kernel, 50, 30);
+  const Eigen::MatrixXd positions = positions_of(now);
+  const auto system = system_of(now, kernel, dt, positions);
+  const RowMajorSparse& a = system->a;
+  RowMajorSparse a_x = a;
+  for (long i = 0; i < a.rows(); ++i) a_x.coeffRef(i, i) *= 1.5;
+  const long n = a.rows();
+  std::mt19937_64 generator(13);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd rhs(n, 2);
+  for (long i = 0; i < rhs.size(); ++i) rhs.data()[i] = normal(generator);
   const double rtol = 1e-8;
-  space.kept = nullptr;
-  Eigen::MatrixXd multiplicative = Eigen::MatrixXd::Zero(n, 2), additive = multiplicative;
-  const CgReport multiplicative_report =
-      solve_block(nullptr, a, coupling, true, rhs, multiplicative, rtol, 5000, &space);
-  space.correction = CoarseCorrection::additive;
-  const CgReport additive_report =
-      solve_block(nullptr, a, coupling, true, rhs, additive, rtol, 5000, &space);
-  ASSERT_TRUE(multiplicative_report.success);
-  ASSERT_TRUE(additive_report.success);
-  EXPECT_FALSE(multiplicative_report.fallback);
-  Eigen::MatrixXd residual = a * multiplicative;
-  coupling(multiplicative, residual);
-  EXPECT_LE((rhs - residual).norm(), rtol * rhs.norm() * (1.0 + 1e-6));
-  EXPECT_LE(4 * multiplicative_report.iterations, 3 * additive_report.iterations)
-      << "multiplicative " << multiplicative_report.iterations << ", additive "
-      << additive_report.iterations;
-  std::printf("block-CG iterations: additive %ld, multiplicative %ld\n", additive_report.iterations,
-              multiplicative_report.iterations);
+  for (const bool symmetric : {true, false}) {
+    SCOPED_TRACE(symmetric ? "CG, shared matrix" : "BiCGSTAB, separate x matrix");
+    const RowMajorSparse* matrix_x = symmetric ? nullptr : &a_x;
+    const RowMajorSparse& matrix_for_x = symmetric ? a : a_x;
+    Eigen::MatrixXd solution[2];
+    long iterations[2] = {0, 0};
+    for (const CoarseCorrection correction :
+         {CoarseCorrection::additive, CoarseCorrection::multiplicative}) {
+      const int k = correction == CoarseCorrection::multiplicative ? 1 : 0;
+      system->space.correction = correction;
+      solution[k] = Eigen::MatrixXd::Zero(n, 2);
+      const CgReport report = solve_block(matrix_x, a, system->coupling, symmetric, rhs,
+                                          solution[k], rtol, 5000, &system->space);
+      ASSERT_TRUE(report.success) << "correction " << k;
+      EXPECT_FALSE(report.fallback);
+      iterations[k] = report.iterations;
+      Eigen::MatrixXd residual(n, 2);
+      residual.col(0) = matrix_for_x * solution[k].col(0);
+      residual.col(1) = a * solution[k].col(1);
+      system->coupling(solution[k], residual);
+      EXPECT_LE((rhs - residual).norm(), rtol * rhs.norm() * (1.0 + 1e-6)) << "correction " << k;
+    }
+    EXPECT_LE((solution[1] - solution[0]).norm(), 2.0 * rtol * rhs.norm() * (1.0 + 1e-6));
+    EXPECT_LE(4 * iterations[1], 3 * iterations[0])
+        << "multiplicative " << iterations[1] << ", additive " << iterations[0];
+    std::printf("%s iterations: additive %ld, multiplicative %ld\n",
+                symmetric ? "block-CG" : "block-BiCGSTAB", iterations[0], iterations[1]);
+  }
 }

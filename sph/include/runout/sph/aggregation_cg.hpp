@@ -1,7 +1,8 @@
 #pragma once
-// Conjugate gradients with a two-level additive preconditioner built from plain aggregation, for
-// the SPD sparse systems of the ISPH step (the PPE of eq. 18 and the implicit viscous step of
-// doc/numerics.md §1.11 option c).
+// Conjugate gradients with a two-level preconditioner built from plain aggregation, for the SPD
+// sparse systems of the ISPH step (the PPE of eq. 18 and the implicit viscous step of
+// doc/numerics.md §1.11 option c): additive for the PPE, multiplicative by default for the
+// viscous step (coarse_correction.hpp).
 //
 // CG: Hestenes & Stiefel 1952 (J. Res. NBS 49); preconditioned form of Saad 2003, "Iterative
 // Methods for Sparse Linear Systems", 2nd ed., Algorithm 9.1. Several right-hand sides (the two
@@ -139,7 +140,8 @@ CgReport solve_block(const RowMajorSparse* matrix_x, const RowMajorSparse& matri
                      const CoupledCoarseSpace* coarse_space = nullptr);
 
 // z = M2^-1 r, the preconditioner solve_block builds for this system (a test of its symmetry and
-// definiteness; not used by the solvers). With a kept level in `coarse_space`, that one.
+// definiteness; not used by the solvers). Like solve_block, it uses the level kept in
+// `coarse_space` if one fits, and otherwise builds one and stores it there.
 void apply_block_preconditioner(const RowMajorSparse* matrix_x, const RowMajorSparse& matrix_z,
                                 const BlockOperator& coupling, bool symmetric,
                                 const CoupledCoarseSpace& coarse_space, const Eigen::MatrixXd& r,
