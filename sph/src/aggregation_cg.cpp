@@ -627,6 +627,16 @@ class BlockSystem {
 
   bool coarse_built() const { return coarse_built_; }
 
+  // product = A_d x = [A_x x_0, A_z x_1].
+  void multiply_diagonal_blocks(const Eigen::MatrixXd& x, Eigen::MatrixXd& product) const {
+    if (shared_) {
+      multiply(matrix_z_, x, product);
+      return;
+    }
+    multiply_column(matrix_x_, x.col(0).data(), product.col(0).data());
+    multiply_column(matrix_z_, x.col(1).data(), product.col(1).data());
+  }
+
   // product = K x = A_d x + C(x).
   void multiply_block(const Eigen::MatrixXd& x, Eigen::MatrixXd& product) const {
     multiply_diagonal_blocks(x, product);
@@ -674,16 +684,6 @@ class BlockSystem {
  private:
   const RowMajorSparse& matrix_x_;
   const RowMajorSparse& matrix_z_;
-  // product = A_d x = [A_x x_0, A_z x_1].
-  void multiply_diagonal_blocks(const Eigen::MatrixXd& x, Eigen::MatrixXd& product) const {
-    if (shared_) {
-      multiply(matrix_z_, x, product);
-      return;
-    }
-    multiply_column(matrix_x_, x.col(0).data(), product.col(0).data());
-    multiply_column(matrix_z_, x.col(1).data(), product.col(1).data());
-  }
-
   const BlockOperator& coupling_;
   bool shared_;
   bool multiplicative_ = false;                 // with coupled_: CoarseCorrection::multiplicative

@@ -26,7 +26,7 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
       reflected_(layout.reflected) {
   const std::size_t n = fluid_count_;
   const std::size_t pairs = n ? neighbours.end(n - 1) : 0;
-  divergence_weight_.resize(pairs);
+  pair_weight_.resize(pairs);
   inverse_density2_.resize(ghost_end_);
   for (std::size_t b = 0; b < ghost_end_; ++b)
     inverse_density2_[b] = 1.0 / (density[b] * density[b]);
@@ -44,7 +44,7 @@ TransposeStress::TransposeStress(const std::vector<Vec2>& points, const Neighbou
       const std::size_t b = neighbours.indices[k];
       const Vec2 g = b < real_count && b != a ? pair.gradient(k, a, b) : Vec2{};
       const double mass = b < real_count ? planar_mass[b] : 0.0;
-      divergence_weight_[k] = mass * g;
+      pair_weight_[k] = mass * g;
     }
   }
   adjoint_form_ = !layout.axisymmetric && layout.ghost_count == 0 &&
@@ -94,10 +94,10 @@ void TransposeStress::apply(const Eigen::MatrixXd& velocity, Eigen::MatrixXd& ac
     for (std::size_t k = neighbours_.begin(c); k < neighbours_.end(c); ++k) {
       const std::size_t d = neighbours_.indices[k];
       const Vec2 dv = point_velocity_[d] - vc;
-      const DoublePair w = load_pair(&divergence_weight_[k].x);
+      const DoublePair w = load_pair(&pair_weight_[k].x);
       gx += broadcast(dv.x) * w;
       gy += broadcast(dv.y) * w;
-      if (axisymmetric) phi_gradient += (point_radial_rate_[d] - phi) * divergence_weight_[k];
+      if (axisymmetric) phi_gradient += (point_radial_rate_[d] - phi) * pair_weight_[k];
     }
     // The volume mu_b / rho_c of the gradient: 1 / rho_c taken out of the sum.
     const double inverse_density = inverse_density_[c];
@@ -136,7 +136,7 @@ void TransposeStress::apply(const Eigen::MatrixXd& velocity, Eigen::MatrixXd& ac
     DoublePair sum = broadcast(0.0);
     for (std::size_t k = neighbours_.begin(a); k < neighbours_.end(a); ++k) {
       const std::size_t b = neighbours_.indices[k];
-      const Vec2 w = divergence_weight_[k];
+      const Vec2 w = pair_weight_[k];
       sum += (column_x + stress[2 * b]) * broadcast(w.x) +
              (column_y + stress[2 * b + 1]) * broadcast(w.y);
     }
@@ -186,8 +186,9 @@ void TransposeStress::coarse_stress(std::size_t c, const CoarseBasis& basis,
     }
   };
   Vec2 weight_sum{};
+  const double inverse_density = inverse_density_[c];  // the gradient's volume mu_b / rho_c
   for (std::size_t k = neighbours_.begin(c); k < neighbours_.end(c); ++k) {
-    const Vec2 w = inverse_density_[c] * divergence_weight_[k];
+    const Vec2 w = inverse_density * pair_weight_[k];
     weight_sum += w;
     const std::size_t d = neighbours_.indices[k];
     if (d >= ghost_end_) continue;  // dummies: v = 0, phi = 0
@@ -307,7 +308,7 @@ void TransposeStress::divergence_image(const CoarseBasis& basis,
       };
       Vec2 weight_sum{};
       for (std::size_t kb = neighbours_.begin(a); kb < neighbours_.end(a); ++kb) {
-        const Vec2 w = divergence_weight_[kb];
+        const Vec2 w = pair_weight_[kb];
         weight_sum += w;
         const std::size_t b = neighbours_.indices[kb];
         if (b >= ghost_end_) continue;  // dummies: S = 0

@@ -79,7 +79,7 @@ class TransposeStress {
   bool reflected_;
   // mu_b grad_a W_ab per neighbour-list entry: the divergence's weight, and over rho_a the
   // gradient's.
-  std::vector<Vec2> divergence_weight_;
+  std::vector<Vec2> pair_weight_;
   std::vector<double> inverse_density2_;  // 1/rho^2 of fluid and ghosts
   std::vector<double> inverse_density_;   // 1/rho of the fluid
   std::vector<double> radius_;            // r_a of the fluid particles (axisymmetric), else empty
