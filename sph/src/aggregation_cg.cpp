@@ -4,13 +4,14 @@
 
 #include <omp.h>
 
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <memory>
 #include <vector>
+
+#include "runout/sph/coarse_ldlt.hpp"
 
 namespace runout::sph {
 
@@ -153,8 +154,17 @@ void galerkin_entries(const RowMajorSparse& matrix, const std::vector<int>& aggr
   for (const auto& own : thread_entries) entries.insert(entries.end(), own.begin(), own.end());
 }
 
-// CoarseFactor: SimplicialLDLT for the SPD systems, SparseLU for the general ones (A_c = P^T A P
-// is then as non-symmetric as A).
+// x = A_c^-1 b with either factor of a coarse level.
+void solve_coarse(const CoarseLdlt& factor, const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
+  factor.solve(b, x);
+}
+void solve_coarse(const Eigen::SparseLU<Eigen::SparseMatrix<double>>& factor,
+                  const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
+  x = factor.solve(b);
+}
+
+// CoarseFactor: LDL^T (coarse_ldlt.hpp) for the SPD systems, SparseLU for the general ones
+// (A_c = P^T A P is then as non-symmetric as A).
 template <class CoarseFactor>
 class TwoLevel {
  public:
@@ -179,7 +189,8 @@ class TwoLevel {
     Eigen::MatrixXd restricted = Eigen::MatrixXd::Zero(coarse_size_, r.cols());
     for (long i = 0; i < r.rows(); ++i)
       restricted.row(aggregate_[static_cast<std::size_t>(i)]) += r.row(i);
-    const Eigen::MatrixXd correction = factor_.solve(restricted);
+    Eigen::MatrixXd correction;
+    solve_coarse(factor_, restricted, correction);
     for (long i = 0; i < r.rows(); ++i)
       z.row(i) += correction.row(aggregate_[static_cast<std::size_t>(i)]);
   }
@@ -192,7 +203,7 @@ class TwoLevel {
   bool usable_ = false;
 };
 
-using SymmetricTwoLevel = TwoLevel<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>;
+using SymmetricTwoLevel = TwoLevel<CoarseLdlt>;
 using GeneralTwoLevel = TwoLevel<Eigen::SparseLU<Eigen::SparseMatrix<double>>>;
 
 }  // namespace
@@ -528,7 +539,7 @@ class CoupledCoarseLevel {
     const Eigen::SparseMatrix<double> coarse = coarse_matrix(basis_, blocks);
     if (symmetric_) {
       ldlt_.compute(coarse);
-      usable_ = ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 0.0;
+      usable_ = ldlt_.info() == Eigen::Success && ldlt_.diagonal().minCoeff() > 0.0;
     } else {
       lu_.compute(coarse);
       usable_ = lu_.info() == Eigen::Success;
@@ -561,8 +572,9 @@ class CoupledCoarseLevel {
                                     phi[static_cast<std::size_t>(2 * m + 1)] * r(i, 1);
       }
     }
-    const Eigen::VectorXd correction = symmetric_ ? Eigen::VectorXd(ldlt_.solve(restricted))
-                                                  : Eigen::VectorXd(lu_.solve(restricted));
+    Eigen::VectorXd correction;
+    if (symmetric_) ldlt_.solve(restricted, correction);
+    else correction = lu_.solve(restricted);
 #pragma omp parallel for schedule(static) if (n > 2000)
     for (long i = 0; i < n; ++i) {
       const auto node = static_cast<std::size_t>(i);
@@ -579,7 +591,7 @@ class CoupledCoarseLevel {
  private:
   bool symmetric_;
   CoarseBasis basis_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  CoarseLdlt ldlt_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
   bool usable_ = false;
 };
