@@ -4,10 +4,10 @@
 // Eigen's SimplicialLDLT factorises (AMD ordering, Eigen's defaults); solve() is written here.
 // Both coarse levels of aggregation_cg.hpp solve with their factor once per Krylov iteration, and
 // those solves are serial: 5 % of a 4150-particle collapse and 15 % of a 66 400-particle one,
-// where the factor has 1.1 M entries. Eigen's solve goes through
-// generic triangular views, a permuted copy in and out and the diagonal as a separate product;
-// the loops here do the same operations in the same order, so the result is the same to the bit
-// (test_coarse_ldlt.cpp), in about 15 % less time (doc/decisions/0038-coarse-ldlt-own-solve.md).
+// where the factor has 1.1 M entries. Eigen's solve goes through generic triangular views, a
+// permuted copy in and out and the diagonal as a separate product; the loops here do the same
+// operations in the same order, so the result is the same to the bit (test_coarse_ldlt.cpp), in
+// about 15 % less time (doc/decisions/0038-coarse-ldlt-own-solve.md).
 //
 //   A = P^T L D L^T P:   x = P^T L^-T D^-1 L^-1 P b,
 // L unit lower triangular (its strict lower part stored by columns), D diagonal, P the fill-
