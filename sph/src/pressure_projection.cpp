@@ -3,6 +3,7 @@
 #include "runout/sph/pressure_projection.hpp"
 
 #include "runout/sph/aggregation_cg.hpp"
+#include "runout/sph/floating_clusters.hpp"
 #include "runout/sph/pair_kernel.hpp"
 #include "runout/sph/sparse_rows.hpp"
 #include "runout/sph/stress.hpp"
@@ -217,45 +218,27 @@ void assemble_rows(const PointCloud& cloud, const Metric& metric, const CubicSpl
 }
 
 // A cluster of unknowns with no path to a p = 0 particle (e.g. a few particles squeezed against
-// a wall, all flagged interior) makes the Neumann problem singular: such clusters get p = 0.
-// Returns their number of unknowns.
+// a wall, all flagged interior) makes the Neumann problem singular: such clusters get p = 0
+// (floating_clusters.hpp). Returns their number of unknowns.
 std::size_t pin_floating_clusters(std::size_t n, PpeWorkspace& system) {
   const std::vector<long>& unknown = system.unknown;
-  std::vector<std::size_t> particle_of(static_cast<std::size_t>(system.unknowns));
+  std::vector<char>& anchored = system.anchored_row;
+  anchored.resize(static_cast<std::size_t>(system.unknowns));
   for (std::size_t a = 0; a < n; ++a)
-    if (unknown[a] >= 0) particle_of[static_cast<std::size_t>(unknown[a])] = a;
-  std::vector<char> reached(n, 0);
-  std::vector<std::size_t> stack;
-  for (std::size_t a = 0; a < n; ++a)
-    if (unknown[a] >= 0 && system.anchored[a]) {
-      reached[a] = 1;
-      stack.push_back(a);
-    }
-  while (!stack.empty()) {
-    const std::size_t a = stack.back();
-    stack.pop_back();
-    const std::size_t row = static_cast<std::size_t>(unknown[a]);
-    for (std::size_t k = 0; k < system.rows.size(row); ++k) {
-      const std::size_t b = particle_of[static_cast<std::size_t>(system.rows.column(row, k))];
-      if (!reached[b]) {
-        reached[b] = 1;
-        stack.push_back(b);
-      }
-    }
-  }
-  std::size_t floating = 0;
-  for (std::size_t a = 0; a < n; ++a) {
-    if (unknown[a] < 0 || reached[a]) continue;
-    const long r = unknown[a];
+    if (unknown[a] >= 0) anchored[static_cast<std::size_t>(unknown[a])] = system.anchored[a];
+  const std::vector<char> floating = floating_rows(system.rows, anchored);
+  // A floating row couples only to floating rows (they are one component), so no other row
+  // refers to a pressure set here.
+  std::size_t count = 0;
+  for (long r = 0; r < system.unknowns; ++r) {
+    if (!floating[static_cast<std::size_t>(r)]) continue;
     system.rows.clear(static_cast<std::size_t>(r));
     system.rows.add(static_cast<std::size_t>(r), static_cast<int>(r), 1.0);
     system.rhs[r] = 0.0;
     system.guess[r] = 0.0;
-    ++floating;
+    ++count;
   }
-  // A reached row never couples to a floating particle: the search above follows every column
-  // of every reached row.
-  return floating;
+  return count;
 }
 
 }  // namespace

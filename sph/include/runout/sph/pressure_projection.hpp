@@ -140,7 +140,8 @@ struct PpeWorkspace {
   long unknowns = 0;
   std::vector<std::size_t> capacity;
   SparseRows rows;
-  std::vector<char> anchored;  // coupled to a p = 0 particle
+  std::vector<char> anchored;      // per particle: coupled to a p = 0 particle
+  std::vector<char> anchored_row;  // the same per unknown
   Eigen::VectorXd rhs, guess;
 };
 PpeReport solve_pressure_poisson(const PointCloud& cloud, const Metric& metric,
