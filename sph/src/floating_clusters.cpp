@@ -1,4 +1,4 @@
-// Floating clusters by union-find (see floating_clusters.hpp).
+// Floating clusters, block by block on the threads (see floating_clusters.hpp).
 
 #include "runout/sph/floating_clusters.hpp"
 
