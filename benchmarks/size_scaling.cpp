@@ -21,7 +21,8 @@ void benchmark_size_scaling(const std::string& headline) {
   // repeats: a 54-step run of 4150 particles lasts under a second; the short sizes are run several
   // times and the median is reported with the range. Within one process the 4150-particle runs
   // agree to 5 % (0.94 .. 0.99 s); between processes of the same binary the median still moves
-  // (0.91 to 1.07 s seen, issue #14 notes), so compare ratios from one invocation only.
+  // (0.91 to 1.07 s seen; benchmarks/README.md, issue #14, third round), so compare ratios from
+  // one invocation only.
   struct Size {
     double spacing;   // [m]
     double end_time;  // [s]

@@ -2,6 +2,7 @@
 
 #include "runout/sph/coarse_ldlt.hpp"
 
+#include <cassert>
 #include <vector>
 
 namespace runout::sph {
@@ -12,6 +13,7 @@ void CoarseLdlt::compute(const Eigen::SparseMatrix<double>& matrix) {
 }
 
 void CoarseLdlt::solve_column(const double* b, double* work, double* x) const {
+  assert(factor_.info() == Eigen::Success && "CoarseLdlt: solve after a failed factorisation");
   const Eigen::SparseMatrix<double>& lower = factor_.matrixL().nestedExpression();
   const long n = lower.rows();
   const int* column_start = lower.outerIndexPtr();
@@ -19,9 +21,11 @@ void CoarseLdlt::solve_column(const double* b, double* work, double* x) const {
   const double* value = lower.valuePtr();
   const int* permutation = factor_.permutationP().indices().data();
   for (long i = 0; i < n; ++i) work[permutation[i]] = b[i];
-  // L y = P b, by columns: y_j is final once the columns before it are done.
+  // L y = P b, by columns: y_j is final once the columns before it are done. A zero y_j is
+  // skipped, as Eigen skips it (subtracting 0 x L could turn a -0 into +0).
   for (long j = 0; j < n; ++j) {
     const double y = work[j];
+    if (y == 0.0) continue;
     for (int k = column_start[j]; k < column_start[j + 1]; ++k) work[row[k]] -= value[k] * y;
   }
   for (long j = 0; j < n; ++j) work[j] *= inverse_diagonal_[j];

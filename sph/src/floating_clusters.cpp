@@ -53,7 +53,8 @@ std::vector<char> floating_rows(const SparseRows& rows, const std::vector<char>&
     std::vector<std::pair<int, int>>& crossing = between_blocks[static_cast<std::size_t>(thread)];
     // The components inside the block, by depth-first search over the block's own couplings:
     // every row of one gets the first row the scan met as its parent (a tree of depth one).
-    // Couplings to rows of other blocks are kept for the single thread below.
+    // Couplings to rows of other blocks (and, for a pattern that is not symmetric, to rows of an
+    // earlier component of the block) are kept for the single thread below.
     std::vector<int> stack;
     for (int i = first; i < last; ++i) parent[static_cast<std::size_t>(i)] = -1;
     for (int seed = first; seed < last; ++seed) {
@@ -70,6 +71,11 @@ std::vector<char> floating_rows(const SparseRows& rows, const std::vector<char>&
           } else if (parent[static_cast<std::size_t>(j)] < 0) {
             parent[static_cast<std::size_t>(j)] = seed;
             stack.push_back(j);
+          } else if (parent[static_cast<std::size_t>(j)] != seed) {
+            // Only where the pattern is not symmetric (j belongs to an earlier seed's search,
+            // which did not reach i): kept for the join, so that every coupling joins its two
+            // rows wherever the blocks fall.
+            crossing.emplace_back(i, j);
           }
         }
       }

@@ -227,8 +227,8 @@ std::size_t pin_floating_clusters(std::size_t n, PpeWorkspace& system) {
   for (std::size_t a = 0; a < n; ++a)
     if (unknown[a] >= 0) anchored[static_cast<std::size_t>(unknown[a])] = system.anchored[a];
   const std::vector<char> floating = floating_rows(system.rows, anchored);
-  // A floating row couples only to floating rows (they are one component), so no other row
-  // refers to a pressure set here.
+  // Every coupling joins its two rows into one component, so a floating row couples only to
+  // floating rows and no other row refers to a pressure set here.
   std::size_t count = 0;
   for (long r = 0; r < system.unknowns; ++r) {
     if (!floating[static_cast<std::size_t>(r)]) continue;

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "runout/sph/coarse_ldlt.hpp"

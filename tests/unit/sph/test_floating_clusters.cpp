@@ -44,15 +44,21 @@ std::vector<char> unreached(const std::vector<std::vector<int>>& neighbours,
   return floating;
 }
 
-class ThreadCount {  // sets the team size for one scope
+class ThreadCount {  // sets the team size for one scope (no dynamic adjustment)
  public:
-  explicit ThreadCount(int threads) : saved_(omp_get_max_threads()) {
+  explicit ThreadCount(int threads)
+      : saved_(omp_get_max_threads()), saved_dynamic_(omp_get_dynamic()) {
+    omp_set_dynamic(0);
     omp_set_num_threads(threads);
   }
-  ~ThreadCount() { omp_set_num_threads(saved_); }
+  ~ThreadCount() {
+    omp_set_num_threads(saved_);
+    omp_set_dynamic(saved_dynamic_);
+  }
 
  private:
   int saved_;
+  int saved_dynamic_;
 };
 
 }  // namespace
@@ -100,5 +106,19 @@ TEST(FloatingClusters, AgreesWithASearchFromTheAnchors) {
       EXPECT_EQ(floating_rows(rows, anchored), expected)
           << "radius " << radius << ", " << threads << " threads";
     }
+  }
+}
+
+TEST(FloatingClusters, ACouplingJoinsBothRowsWhereThePatternIsNotSymmetric) {
+  // Row 1 couples to the anchored row 0, which does not couple back: they are one component,
+  // at any number of threads (with one thread the coupling points into an earlier component of
+  // the same block). Rows 2, 3, 4 (4 and 2 coupling one way to 3) have no anchor.
+  const std::vector<std::vector<int>> neighbours = {{}, {0}, {3}, {}, {3}, {}};
+  const std::vector<char> anchored = {1, 0, 0, 0, 0, 1};
+  const std::vector<char> expected = {0, 0, 1, 1, 1, 0};
+  const SparseRows rows = rows_of(neighbours);
+  for (int threads : {1, 2, 3}) {
+    const ThreadCount team(threads);
+    EXPECT_EQ(floating_rows(rows, anchored), expected) << threads << " threads";
   }
 }

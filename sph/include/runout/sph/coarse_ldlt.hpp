@@ -23,11 +23,12 @@ class CoarseLdlt {
  public:
   // Factorises `matrix` (symmetric; its lower triangle is read).
   void compute(const Eigen::SparseMatrix<double>& matrix);
-  // Eigen::Success if the factorisation went through (D may still have non-positive entries).
+  // Eigen::Success if the factorisation went through (D may still have negative entries).
   Eigen::ComputationInfo info() const { return factor_.info(); }
   Eigen::VectorXd diagonal() const { return factor_.vectorD(); }
 
-  // x = A^-1 b for every column of b.
+  // x = A^-1 b for every column of b (b with as many rows as A). Only after a successful
+  // compute(): the callers check info() first.
   void solve(const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const;
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
 
