@@ -93,12 +93,10 @@ std::vector<char> floating_rows(const SparseRows& rows, const std::vector<char>&
       }
     }
 #pragma omp barrier
-    for (int i = first; i < last; ++i) {
-      char is_anchored;
-#pragma omp atomic read
-      is_anchored = anchored_root[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])];
-      floating[static_cast<std::size_t>(i)] = is_anchored ? 0 : 1;
-    }
+    // (after the barrier every flag is written: plain reads)
+    for (int i = first; i < last; ++i)
+      floating[static_cast<std::size_t>(i)] =
+          anchored_root[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])] ? 0 : 1;
   }
   return floating;
 }
